@@ -1,0 +1,24 @@
+// Exit codes of DESIGN.md section 5 (the BSD sysexits values).
+#pragma once
+
+#include "document/source.h"
+
+namespace orchid::cli {
+
+enum ExitCode : int {
+  kOk = 0,
+  kDiffer = 1,        // compare: the inputs differ
+  kUsage = 64,        // bad command line
+  kDataError = 65,    // bad input data
+  kNoInput = 66,      // an input cannot be opened
+  kUnavailable = 69,  // a needed tool is missing
+  kInternal = 70,     // a bug
+  kCannotCreate = 73, // an output cannot be created
+  kIoError = 74,      // I/O error while reading or writing
+};
+
+// Prints every problem to stderr, one per line, and returns the exit code of the most
+// serious one.
+int report(const Problems& problems);
+
+}  // namespace orchid::cli

@@ -1,0 +1,83 @@
+// Interior lattice for the cutout's level of detail (sculpture paper section 6.6).
+#include "cutout/lattice.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
+#include "geometry/polyline.h"
+
+namespace orchid {
+
+double estimate_lattice_points(double area, double spacing) {
+  return std::fabs(area) / (spacing * spacing * std::sqrt(3.0) / 2.0);
+}
+
+std::vector<Vec2> interior_lattice(const std::vector<Vec2>& ring, double spacing, double clearance) {
+  std::vector<Vec2> points;
+  const std::size_t n = ring.size();
+  if (n < 3 || !(spacing > 0)) return points;
+  const double row_height = spacing * std::sqrt(3.0) / 2.0;
+
+  // Scanline: each edge is filed under the rows its y range crosses, with the
+  // half-open rule (a.y > y) != (b.y > y) so a vertex on a row counts once.
+  Box2 box;
+  for (Vec2 p : ring) box.add(p);
+  const auto first_row = static_cast<std::int64_t>(std::ceil(box.lo.y / row_height));
+  const auto last_row = static_cast<std::int64_t>(std::floor(box.hi.y / row_height));
+  if (last_row < first_row) return points;
+  std::vector<std::vector<double>> crossings(static_cast<std::size_t>(last_row - first_row + 1));
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = ring[i], b = ring[(i + 1) % n];
+    const auto r0 = static_cast<std::int64_t>(std::ceil(std::min(a.y, b.y) / row_height));
+    const auto r1 = static_cast<std::int64_t>(std::floor(std::max(a.y, b.y) / row_height));
+    for (auto r = std::max(r0, first_row); r <= std::min(r1, last_row); ++r) {
+      const double y = static_cast<double>(r) * row_height;
+      if ((a.y > y) == (b.y > y)) continue;
+      crossings[static_cast<std::size_t>(r - first_row)].push_back(a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y));
+    }
+  }
+
+  // Bucket grid of edges for the clearance test; cells are at least `clearance` wide
+  // so that the 3 x 3 cells around a point hold every edge that could be too near.
+  const double cell = std::max(clearance, spacing);
+  auto key = [&](std::int64_t x, std::int64_t y) { return (static_cast<std::uint64_t>(x) << 32) ^ static_cast<std::uint32_t>(y); };
+  auto cell_of = [&](double v, double lo) { return static_cast<std::int64_t>(std::floor((v - lo) / cell)); };
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> edges;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = ring[i], b = ring[(i + 1) % n];
+    for (auto x = cell_of(std::min(a.x, b.x), box.lo.x); x <= cell_of(std::max(a.x, b.x), box.lo.x); ++x)
+      for (auto y = cell_of(std::min(a.y, b.y), box.lo.y); y <= cell_of(std::max(a.y, b.y), box.lo.y); ++y)
+        edges[key(x, y)].push_back(static_cast<std::uint32_t>(i));
+  }
+  auto clear = [&](Vec2 p) {
+    const auto cx = cell_of(p.x, box.lo.x), cy = cell_of(p.y, box.lo.y);
+    for (auto x = cx - 1; x <= cx + 1; ++x)
+      for (auto y = cy - 1; y <= cy + 1; ++y) {
+        auto it = edges.find(key(x, y));
+        if (it == edges.end()) continue;
+        for (std::uint32_t i : it->second)
+          if (distance_to_segment(p, ring[i], ring[(i + 1) % n]) < clearance) return false;
+      }
+    return true;
+  };
+
+  for (auto r = first_row; r <= last_row; ++r) {
+    auto& xs = crossings[static_cast<std::size_t>(r - first_row)];
+    std::sort(xs.begin(), xs.end());
+    const double y = static_cast<double>(r) * row_height;
+    const double shift = (r & 1) ? spacing / 2 : 0.0;
+    for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
+      // Lattice columns x = j * spacing + shift strictly inside (xs[k], xs[k+1]).
+      auto j = static_cast<std::int64_t>(std::floor((xs[k] - shift) / spacing)) + 1;
+      for (double x = static_cast<double>(j) * spacing + shift; x < xs[k + 1]; x = static_cast<double>(++j) * spacing + shift) {
+        if (x <= xs[k]) continue;
+        if (clear({x, y})) points.push_back({x, y});
+      }
+    }
+  }
+  return points;
+}
+
+}  // namespace orchid

@@ -1,0 +1,48 @@
+// JSON values that remember where they stand in their file, so that every problem
+// can be reported at its line and column. Parsed with nlohmann-json's SAX interface.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "document/source.h"
+
+namespace orchid {
+
+struct JsonMember;
+
+struct JsonValue {
+  enum class Type { Null, Bool, Number, String, Array, Object };
+  Type type = Type::Null;
+  bool boolean = false;
+  double number = 0;
+  bool integral = false;  // the number was written without fraction or exponent
+  std::string string;
+  std::vector<JsonValue> items;     // Array
+  std::vector<JsonMember> members;  // Object, in file order
+  std::size_t offset = 0;           // byte offset of the value's first character
+
+  const JsonValue* find(std::string_view key) const;
+};
+
+struct JsonMember {
+  std::string key;
+  std::size_t key_offset = 0;
+  JsonValue value;
+};
+
+// The name of a type for messages: "a number", "an object", ...
+const char* json_type_name(JsonValue::Type type);
+
+struct JsonLimits {
+  std::size_t max_depth = 64;  // nesting of arrays and objects
+};
+
+// Parses the whole of `source`. On failure adds a problem with its place (syntax
+// errors, numbers out of range, duplicate keys, too deep) and returns nullopt.
+std::optional<JsonValue> parse_json(const SourceFile& source, Problems& problems, JsonLimits limits = {});
+
+}  // namespace orchid

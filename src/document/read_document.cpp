@@ -1,0 +1,390 @@
+// The "orchid/1" JSON reader. Unknown keys are errors, not silently ignored
+// (DESIGN.md section 3), and so is anything that is not what the format says.
+#include "document/read_document.h"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <initializer_list>
+#include <regex>
+
+#include "document/json_tree.h"
+
+namespace orchid {
+
+std::optional<SourceFile> load_source(const std::string& path, std::size_t max_bytes, Problems& problems) {
+  auto problem = [&](ProblemKind kind, std::string message) {
+    problems.add({kind, path, 0, 0, "", std::move(message)});
+    return std::nullopt;
+  };
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return problem(ProblemKind::CannotOpen, std::string("cannot open: ") + std::strerror(errno));
+  struct stat st {};
+  if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
+    std::fclose(f);
+    return problem(ProblemKind::CannotOpen, "cannot open: not a regular file");
+  }
+  if (static_cast<std::size_t>(st.st_size) > max_bytes) {
+    std::fclose(f);
+    return problem(ProblemKind::BadInput, "the file is " + std::to_string(st.st_size) + " bytes, more than the limit of " +
+                                              std::to_string(max_bytes));
+  }
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  const std::size_t got = std::fread(text.data(), 1, text.size(), f);
+  const bool failed = std::ferror(f) != 0 || got != text.size();
+  std::fclose(f);
+  if (failed) return problem(ProblemKind::Io, "read error");
+  return SourceFile(path, std::move(text));
+}
+
+namespace {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string quoted_list(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + ("\"" + names[i] + "\"");
+  return out;
+}
+
+class Reader {
+ public:
+  Reader(const SourceFile& source, Problems& problems, ReadLimits limits)
+      : source_(source), problems_(problems), limits_(limits) {}
+
+  std::optional<Document> document(const JsonValue& root);
+
+ private:
+  // The keys of one object: take() each known one, then finish() reports the rest.
+  class Keys {
+   public:
+    Keys(Reader& r, const JsonValue& object, std::string where, std::vector<std::string> known)
+        : r_(r), object_(object), where_(std::move(where)), known_(std::move(known)), used_(object.members.size()) {}
+    const JsonValue* take(const std::string& key) {
+      for (std::size_t i = 0; i < object_.members.size(); ++i)
+        if (object_.members[i].key == key) {
+          used_[i] = true;
+          return &object_.members[i].value;
+        }
+      return nullptr;
+    }
+    void finish() {
+      for (std::size_t i = 0; i < object_.members.size(); ++i) {
+        if (used_[i]) continue;
+        const JsonMember& m = object_.members[i];
+        std::string message = "unknown key \"" + m.key + "\" in " + where_;
+        std::string best;
+        std::size_t best_distance = 3;
+        for (const std::string& k : known_) {
+          const std::size_t d = edit_distance(m.key, k);
+          if (d < best_distance) best_distance = d, best = k;
+        }
+        message += best.empty() ? " (expected one of " + quoted_list(known_) + ")" : " (did you mean \"" + best + "\"?)";
+        r_.error(m.key_offset, message);
+      }
+    }
+
+   private:
+    Reader& r_;
+    const JsonValue& object_;
+    std::string where_;
+    std::vector<std::string> known_;
+    std::vector<bool> used_;
+  };
+
+  void error(std::size_t offset, std::string message) { problems_.at(source_, offset, component_, std::move(message)); }
+
+  bool expect(const JsonValue& v, JsonValue::Type type, const std::string& what) {
+    if (v.type == type) return true;
+    error(v.offset, what + " must be " + json_type_name(type) + ", not " + json_type_name(v.type));
+    return false;
+  }
+
+  std::optional<double> number(const JsonValue& v, const std::string& what) {
+    if (!expect(v, JsonValue::Type::Number, what)) return std::nullopt;
+    return v.number;
+  }
+
+  std::optional<Vec2> point(const JsonValue& v, const std::string& what) {
+    if (!expect(v, JsonValue::Type::Array, what)) return std::nullopt;
+    if (v.items.size() != 2) {
+      error(v.offset, what + " must be a point [x, y], not " + std::to_string(v.items.size()) + " numbers");
+      return std::nullopt;
+    }
+    auto x = number(v.items[0], what + " x"), y = number(v.items[1], what + " y");
+    if (!x || !y) return std::nullopt;
+    return Vec2{*x, *y};
+  }
+
+  std::optional<Stroke> stroke(const JsonValue& v, const std::string& what) {
+    if (!expect(v, JsonValue::Type::Array, "\"" + what + "\"")) return std::nullopt;
+    if (v.items.size() > limits_.max_stroke_points) {
+      error(v.offset, "\"" + what + "\" has " + std::to_string(v.items.size()) + " points, more than the limit of " +
+                          std::to_string(limits_.max_stroke_points));
+      return std::nullopt;
+    }
+    Stroke s;
+    s.offset = v.offset;
+    bool ok = true;
+    for (std::size_t i = 0; i < v.items.size(); ++i) {
+      auto p = point(v.items[i], "point " + std::to_string(i) + " of \"" + what + "\"");
+      if (!p) {
+        ok = false;
+        if (problems_.size() > 50) break;  // one broken stroke should not flood the terminal
+        continue;
+      }
+      s.points.push_back(*p);
+      s.point_offsets.push_back(v.items[i].offset);
+    }
+    if (!ok) return std::nullopt;
+    return s;
+  }
+
+  std::optional<Color> color(const JsonValue& v) {
+    if (!expect(v, JsonValue::Type::String, "\"color\"")) return std::nullopt;
+    static const std::regex hex("#([0-9a-fA-F]{6}|[0-9a-fA-F]{3})");
+    if (!std::regex_match(v.string, hex)) {
+      error(v.offset, "\"color\" must be \"#rrggbb\" or \"#rgb\", not \"" + v.string + "\"");
+      return std::nullopt;
+    }
+    std::string digits = v.string.substr(1);
+    if (digits.size() == 3) digits = {digits[0], digits[0], digits[1], digits[1], digits[2], digits[2]};
+    // sRGB to linear (IEC 61966-2-1), since glTF and POV-Ray with assumed_gamma 1 want linear colours.
+    auto channel = [&](int i) {
+      const double c = std::stoi(digits.substr(static_cast<std::size_t>(2 * i), 2), nullptr, 16) / 255.0;
+      return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+    };
+    return Color{channel(0), channel(1), channel(2)};
+  }
+
+  void not_yet(const JsonValue* v, const std::string& feature) {
+    if (v) error(v->offset, feature + " is not supported by this version of orchidc yet");
+  }
+
+  std::optional<Material> material(const JsonValue& v);
+  std::optional<Component> component(const JsonValue& v, std::size_t index);
+
+  const SourceFile& source_;
+  Problems& problems_;
+  ReadLimits limits_;
+  std::string component_;  // the id of the component being read, for messages
+};
+
+std::optional<Material> Reader::material(const JsonValue& v) {
+  if (!expect(v, JsonValue::Type::Object, "\"material\"")) return std::nullopt;
+  Keys keys(*this, v, "a material", {"color", "pattern", "texture", "bump"});
+  Material m;
+  bool ok = true;
+  if (const JsonValue* c = keys.take("color")) {
+    auto parsed = color(*c);
+    ok = parsed.has_value();
+    if (parsed) m.color = *parsed, m.color_given = true;
+  }
+  for (const char* later : {"pattern", "texture", "bump"})
+    if (const JsonValue* x = keys.take(later)) not_yet(x, std::string("a material \"") + later + "\""), ok = false;
+  keys.finish();
+  return ok ? std::optional<Material>(m) : std::nullopt;
+}
+
+std::optional<Component> Reader::component(const JsonValue& v, std::size_t index) {
+  component_ = "components[" + std::to_string(index) + "]";
+  if (!expect(v, JsonValue::Type::Object, "a component")) return std::nullopt;
+  Keys keys(*this, v, "a component",
+            {"id", "kind", "outline", "detail", "layer", "snap", "material", "axis", "left", "right", "modifiers",
+             "profile", "ripple"});
+  const std::size_t before = problems_.size();
+  Component c;
+  c.offset = v.offset;
+
+  static const std::regex id_pattern("[A-Za-z0-9_-]{1,64}");
+  if (const JsonValue* id = keys.take("id")) {
+    if (expect(*id, JsonValue::Type::String, "\"id\"")) {
+      if (std::regex_match(id->string, id_pattern)) {
+        c.id = id->string;
+        component_ = c.id;
+      } else {
+        error(id->offset, "\"id\" must be 1 to 64 letters, digits, '_' or '-', not \"" + id->string + "\"");
+      }
+    }
+  } else {
+    error(v.offset, "a component needs an \"id\"");
+  }
+
+  bool kind_ok = false;
+  if (const JsonValue* kind = keys.take("kind")) {
+    if (expect(*kind, JsonValue::Type::String, "\"kind\"")) {
+      const std::vector<std::pair<std::string, ComponentKind>> kinds = {{"sepal", ComponentKind::Sepal},
+                                                                        {"petal", ComponentKind::Petal},
+                                                                        {"labellum", ComponentKind::Labellum},
+                                                                        {"column", ComponentKind::Column},
+                                                                        {"cutout", ComponentKind::Cutout}};
+      for (const auto& [name, k] : kinds)
+        if (kind->string == name) c.kind = k, kind_ok = true;
+      if (!kind_ok)
+        error(kind->offset, "unknown kind \"" + kind->string +
+                                "\" (expected \"sepal\", \"petal\", \"labellum\", \"column\" or \"cutout\")");
+      else if (c.kind == ComponentKind::Column)
+        not_yet(kind, "a \"column\" (a body inflated from its outline)");
+    }
+  } else {
+    error(v.offset, "a component needs a \"kind\"");
+  }
+
+  for (const char* later : {"axis", "left", "right", "modifiers"})
+    if (const JsonValue* x = keys.take(later)) not_yet(x, std::string("a three-stroke B-spline part (\"") + later + "\")");
+  for (const char* later : {"profile", "ripple"})
+    if (const JsonValue* x = keys.take(later)) not_yet(x, std::string("a labellum built from its profile (\"") + later + "\")");
+
+  if (const JsonValue* outline = keys.take("outline")) {
+    if (auto s = stroke(*outline, "outline")) c.outline = std::move(*s);
+  } else if (kind_ok) {
+    error(v.offset, "a component needs an \"outline\"");
+  }
+
+  if (const JsonValue* detail = keys.take("detail")) {
+    if (auto d = number(*detail, "\"detail\"")) {
+      if (*d > 0)
+        c.detail = *d;
+      else
+        error(detail->offset, "\"detail\" must be a positive spacing in document units");
+    }
+  }
+
+  c.layer = default_layer(c.kind);
+  if (const JsonValue* layer = keys.take("layer")) {
+    if (auto l = number(*layer, "\"layer\"")) {
+      if (layer->integral && *l >= 0 && *l <= 15)
+        c.layer = static_cast<int>(*l);
+      else
+        error(layer->offset, "\"layer\" must be a whole number from 0 (back) to 15 (front)");
+    }
+  }
+
+  if (const JsonValue* snap = keys.take("snap")) {
+    if (expect(*snap, JsonValue::Type::Bool, "\"snap\"")) c.snap = snap->boolean;
+  }
+
+  if (const JsonValue* m = keys.take("material")) {
+    if (auto parsed = material(*m)) c.material = *parsed;
+  }
+
+  keys.finish();
+  const bool ok = problems_.size() == before;
+  component_.clear();
+  return ok ? std::optional<Component>(std::move(c)) : std::nullopt;
+}
+
+std::optional<Document> Reader::document(const JsonValue& root) {
+  if (!expect(root, JsonValue::Type::Object, "an orchid document")) return std::nullopt;
+  Keys keys(*this, root, "the document", {"format", "name", "units", "head", "components", "operations"});
+  const std::size_t before = problems_.size();
+  Document doc;
+
+  const JsonValue* format = keys.take("format");
+  if (!format) {
+    error(root.offset, "the document needs \"format\": \"orchid/1\"");
+  } else if (expect(*format, JsonValue::Type::String, "\"format\"") && format->string != "orchid/1") {
+    error(format->offset, "unsupported format \"" + format->string + "\" (this version reads \"orchid/1\")");
+  }
+
+  if (const JsonValue* name = keys.take("name")) {
+    if (expect(*name, JsonValue::Type::String, "\"name\"")) {
+      const bool control = std::any_of(name->string.begin(), name->string.end(),
+                                       [](char ch) { return static_cast<unsigned char>(ch) < 0x20; });
+      if (name->string.empty() || name->string.size() > 128 || control)
+        error(name->offset, "\"name\" must be 1 to 128 characters with no control characters");
+      else
+        doc.name = name->string;
+    }
+  }
+  if (doc.name.empty()) {
+    // The file's stem, as a name for the glTF root node.
+    std::string stem = source_.path().substr(source_.path().find_last_of('/') + 1);
+    stem = stem.substr(0, stem.find('.'));
+    doc.name = stem.empty() ? "orchid" : stem;
+  }
+
+  if (const JsonValue* units = keys.take("units")) {
+    if (expect(*units, JsonValue::Type::String, "\"units\"")) {
+      const std::vector<std::pair<std::string, Units>> names = {
+          {"mm", Units::Millimetres}, {"cm", Units::Centimetres}, {"m", Units::Metres}, {"px", Units::Pixels}};
+      bool found = false;
+      for (const auto& [n, u] : names)
+        if (units->string == n) doc.units = u, found = true;
+      if (!found) error(units->offset, "unknown units \"" + units->string + "\" (expected \"mm\", \"cm\", \"m\" or \"px\")");
+    }
+  }
+
+  if (const JsonValue* head = keys.take("head")) {
+    if (auto p = point(*head, "\"head\"")) doc.head = *p;
+  }
+
+  if (const JsonValue* components = keys.take("components")) {
+    if (expect(*components, JsonValue::Type::Array, "\"components\"")) {
+      if (components->items.empty()) error(components->offset, "\"components\" is empty: there is nothing to build");
+      if (components->items.size() > limits_.max_components)
+        error(components->offset, "there are " + std::to_string(components->items.size()) +
+                                      " components, more than the limit of " + std::to_string(limits_.max_components));
+      else
+        for (std::size_t i = 0; i < components->items.size(); ++i) {
+          auto c = component(components->items[i], i);
+          if (!c) continue;
+          for (const Component& other : doc.components)
+            if (other.id == c->id) {
+              const auto first = source_.line_column(other.offset);
+              component_ = c->id;
+              error(components->items[i].offset, "duplicate id \"" + c->id + "\" (first used at line " +
+                                                     std::to_string(first.line) + ")");
+              component_.clear();
+            }
+          doc.components.push_back(std::move(*c));
+        }
+    }
+  } else {
+    error(root.offset, "the document needs \"components\"");
+  }
+
+  if (const JsonValue* operations = keys.take("operations")) {
+    if (expect(*operations, JsonValue::Type::Array, "\"operations\""))
+      for (const JsonValue& op : operations->items) not_yet(&op, "an operation (fold, crease, rotate, mirror)");
+  }
+
+  keys.finish();
+  if (problems_.size() != before) return std::nullopt;
+  return doc;
+}
+
+}  // namespace
+
+std::optional<Document> read_document(const SourceFile& source, Problems& problems, ReadLimits limits) {
+  auto root = parse_json(source, problems);
+  if (!root) return std::nullopt;
+  auto doc = Reader(source, problems, limits).document(*root);
+  if (doc) doc->source = std::make_shared<const SourceFile>(source);
+  return doc;
+}
+
+std::optional<Document> read_document_file(const std::string& path, Problems& problems, ReadLimits limits) {
+  auto source = load_source(path, limits.max_file_bytes, problems);
+  if (!source) return std::nullopt;
+  return read_document(*source, problems, limits);
+}
+
+}  // namespace orchid

@@ -1,0 +1,56 @@
+#include "document/source.h"
+
+#include <algorithm>
+
+namespace orchid {
+
+SourceFile::SourceFile(std::string path, std::string text) : path_(std::move(path)), text_(std::move(text)) {
+  line_starts_.push_back(0);
+  for (std::size_t i = 0; i < text_.size(); ++i)
+    if (text_[i] == '\n') line_starts_.push_back(i + 1);
+}
+
+SourceFile::LineColumn SourceFile::line_column(std::size_t offset) const {
+  offset = std::min(offset, text_.size());
+  const auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset) - 1;
+  std::size_t column = 1;
+  for (std::size_t i = *it; i < offset; ++i)
+    if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++column;  // skip UTF-8 continuation bytes
+  return {static_cast<std::size_t>(it - line_starts_.begin()) + 1, column};
+}
+
+std::string format_problem(const Problem& p) {
+  std::string out;
+  if (!p.file.empty()) {
+    out += p.file + ":";
+    if (p.line > 0) out += std::to_string(p.line) + ":" + std::to_string(p.column) + ":";
+    out += " ";
+  }
+  out += "error: ";
+  if (!p.component.empty()) out += "component '" + p.component + "': ";
+  out += p.message;
+  return out;
+}
+
+void Problems::at(const SourceFile& source, std::size_t offset, std::string component, std::string message) {
+  const auto lc = source.line_column(offset);
+  add({ProblemKind::BadInput, source.path(), lc.line, lc.column, std::move(component), std::move(message)});
+}
+
+ProblemKind Problems::worst() const {
+  auto rank = [](ProblemKind k) {
+    switch (k) {
+      case ProblemKind::CannotOpen: return 3;
+      case ProblemKind::Io: return 2;
+      case ProblemKind::CannotCreate: return 1;
+      case ProblemKind::BadInput: return 0;
+    }
+    return 0;
+  };
+  ProblemKind worst = ProblemKind::BadInput;
+  for (const Problem& p : list_)
+    if (rank(p.kind) > rank(worst)) worst = p.kind;
+  return worst;
+}
+
+}  // namespace orchid

@@ -1,0 +1,63 @@
+// Source files and the problems found in them: every problem names its file, line,
+// column and (where there is one) component, as DESIGN.md section 5 asks.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace orchid {
+
+// A whole input file in memory, with the byte offset of each line start.
+class SourceFile {
+ public:
+  SourceFile(std::string path, std::string text);
+  const std::string& path() const { return path_; }
+  const std::string& text() const { return text_; }
+  // 1-based line and column (columns count UTF-8 characters) of a byte offset.
+  struct LineColumn {
+    std::size_t line, column;
+  };
+  LineColumn line_column(std::size_t offset) const;
+
+ private:
+  std::string path_, text_;
+  std::vector<std::size_t> line_starts_;
+};
+
+// What kind of failure a problem is; the command line maps each to an exit code.
+enum class ProblemKind {
+  BadInput,      // the data is wrong (65)
+  CannotOpen,    // an input cannot be opened (66)
+  CannotCreate,  // an output cannot be created (73)
+  Io,            // reading or writing failed part way (74)
+};
+
+struct Problem {
+  ProblemKind kind = ProblemKind::BadInput;
+  std::string file;  // empty when the problem is not about a file
+  std::size_t line = 0, column = 0;  // 0 when there is no place in the file
+  std::string component;             // the component's id, when the problem is in one
+  std::string message;
+};
+
+// "FILE:LINE:COL: error: component 'ID': MESSAGE", leaving out what is unknown.
+std::string format_problem(const Problem& p);
+
+// Collects problems; the library never prints.
+class Problems {
+ public:
+  void add(Problem p) { list_.push_back(std::move(p)); }
+  // A BadInput problem at a byte offset of `source`.
+  void at(const SourceFile& source, std::size_t offset, std::string component, std::string message);
+  bool empty() const { return list_.empty(); }
+  std::size_t size() const { return list_.size(); }
+  const std::vector<Problem>& list() const { return list_; }
+  // The most serious kind: cannot-open and I/O failures outrank bad data.
+  ProblemKind worst() const;
+
+ private:
+  std::vector<Problem> list_;
+};
+
+}  // namespace orchid

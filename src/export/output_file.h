@@ -1,0 +1,35 @@
+// Writing outputs so that nothing is ever half-written (DESIGN.md section 5): each goes
+// to a temporary file beside its target and is renamed into place only when every
+// output of the command has been written.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "document/source.h"
+
+namespace orchid {
+
+class OutputSet {
+ public:
+  OutputSet() = default;
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+  ~OutputSet();  // removes temporaries that were not committed
+
+  // Writes `bytes` to a temporary beside `path`. On failure adds a CannotCreate (the
+  // folder is missing or not writable) or Io problem and returns false.
+  bool stage(const std::string& path, const std::string& bytes, Problems& problems);
+  // Renames every staged file into place; false (with a problem) if one rename fails.
+  bool commit(Problems& problems);
+  // Removes every staged temporary.
+  void discard();
+
+ private:
+  struct Staged {
+    std::string temp, target;
+  };
+  std::vector<Staged> staged_;
+};
+
+}  // namespace orchid

@@ -1,0 +1,44 @@
+// The flower: every component of a document made into a surface and posed, with its
+// material and layer. What the exporters write.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "document/document.h"
+#include "document/source.h"
+#include "geometry/mesh.h"
+
+namespace orchid {
+
+struct Part {
+  std::string id;
+  ComponentKind kind = ComponentKind::Cutout;
+  int layer = 0;
+  Material material;
+  FlatMesh flat;  // the flat layout in canvas coordinates, as cut
+  Mesh3 mesh;     // the posed surface, in document units
+};
+
+struct Flower {
+  std::string name;
+  Units units = Units::Millimetres;
+  Vec2 head;
+  std::vector<Part> parts;
+};
+
+// Distance between neighbouring onion-skin layers, so that overlapping flat parts do
+// not z-fight: 0.2 mm, whatever the document's units.
+constexpr double kLayerGapMetres = 0.0002;
+
+struct BuildLimits {
+  double max_outline_points = 2e6;   // after resampling to the spacing
+  double max_surface_points = 4e6;   // interior lattice points of one component
+};
+
+// Builds every component. Problems (an outline that cannot be paper, a detail so fine
+// the mesh would be absurd) are placed at the component's strokes; nullopt if any.
+std::optional<Flower> build_flower(const Document& doc, Problems& problems, BuildLimits limits = {});
+
+}  // namespace orchid

@@ -1,0 +1,107 @@
+// Locating a self-crossing of an outline (the check itself is CGAL::is_simple_2,
+// in cutout/triangulate.cpp; this says where, for the error message).
+#include "geometry/ring_crossing.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
+namespace orchid {
+namespace {
+
+int orientation(Vec2 a, Vec2 b, Vec2 c) {
+  const double d = cross(b - a, c - a);
+  return (d > 0) - (d < 0);
+}
+
+bool on_segment(Vec2 a, Vec2 b, Vec2 p) {
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+         p.y <= std::max(a.y, b.y);
+}
+
+// Whether segments ab and cd share a point, and one such point.
+std::optional<Vec2> segments_meet(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const int o1 = orientation(a, b, c), o2 = orientation(a, b, d);
+  const int o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+  if (o1 != o2 && o3 != o4 && o1 != 0 && o2 != 0 && o3 != 0 && o4 != 0) {
+    const double t = cross(c - a, d - c) / cross(b - a, d - c);
+    return lerp(a, b, t);
+  }
+  if (o1 == 0 && on_segment(a, b, c)) return c;
+  if (o2 == 0 && on_segment(a, b, d)) return d;
+  if (o3 == 0 && on_segment(c, d, a)) return a;
+  if (o4 == 0 && on_segment(c, d, b)) return b;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<RingCrossing> find_ring_crossing(const std::vector<Vec2>& ring) {
+  const std::size_t n = ring.size();
+  if (n < 3) return std::nullopt;
+  auto edge = [&](std::size_t i) { return std::pair{ring[i], ring[(i + 1) % n]}; };
+
+  std::optional<RingCrossing> best;
+  auto consider = [&](std::size_t i, std::size_t j, Vec2 where) {
+    if (i > j) std::swap(i, j);
+    if (!best || std::pair{i, j} < std::pair{best->edge_a, best->edge_b}) best = RingCrossing{i, j, where};
+  };
+
+  // Neighbours share a point by construction; they are wrong only when the ring
+  // doubles back along itself.
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = ring[i], b = ring[(i + 1) % n], c = ring[(i + 2) % n];
+    if (cross(b - a, c - b) == 0 && dot(b - a, c - b) < 0) consider(i, (i + 1) % n, b);
+  }
+
+  // Grid cell: start at the mean edge length and double until bucketing every edge's
+  // bounding box costs at most 8 cells per edge on average.
+  Box2 box;
+  double total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    box.add(ring[i]);
+    total += distance(ring[i], ring[(i + 1) % n]);
+  }
+  double cell = std::max(total / static_cast<double>(n), 1e-300);
+  auto cells_of = [&](std::size_t i) {
+    auto [a, b] = edge(i);
+    const auto x0 = static_cast<std::int64_t>(std::floor((std::min(a.x, b.x) - box.lo.x) / cell));
+    const auto x1 = static_cast<std::int64_t>(std::floor((std::max(a.x, b.x) - box.lo.x) / cell));
+    const auto y0 = static_cast<std::int64_t>(std::floor((std::min(a.y, b.y) - box.lo.y) / cell));
+    const auto y1 = static_cast<std::int64_t>(std::floor((std::max(a.y, b.y) - box.lo.y) / cell));
+    return std::array<std::int64_t, 4>{x0, x1, y0, y1};
+  };
+  for (;;) {
+    double cost = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      auto [x0, x1, y0, y1] = cells_of(i);
+      cost += static_cast<double>(x1 - x0 + 1) * static_cast<double>(y1 - y0 + 1);
+    }
+    if (cost <= 8.0 * static_cast<double>(n)) break;
+    cell *= 2;
+  }
+
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
+  for (std::size_t i = 0; i < n; ++i) {
+    auto [x0, x1, y0, y1] = cells_of(i);
+    for (auto x = x0; x <= x1; ++x)
+      for (auto y = y0; y <= y1; ++y)
+        grid[(static_cast<std::uint64_t>(x) << 32) ^ static_cast<std::uint64_t>(y)].push_back(static_cast<std::uint32_t>(i));
+  }
+  for (const auto& [key, edges] : grid) {
+    for (std::size_t p = 0; p < edges.size(); ++p) {
+      for (std::size_t q = p + 1; q < edges.size(); ++q) {
+        const std::size_t i = edges[p], j = edges[q];
+        if ((i + 1) % n == j || (j + 1) % n == i) continue;  // neighbours, handled above
+        auto [a, b] = edge(i);
+        auto [c, d] = edge(j);
+        if (auto where = segments_meet(a, b, c, d)) consider(i, j, *where);
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace orchid

@@ -1,0 +1,23 @@
+// Finding where an outline crosses or touches itself, to tell the user where.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "geometry/vec.h"
+
+namespace orchid {
+
+struct RingCrossing {
+  std::size_t edge_a = 0, edge_b = 0;  // edge i joins point i and point i+1 (mod n); edge_a < edge_b
+  Vec2 where;                          // a point the two edges share
+};
+
+// The crossing with the smallest (edge_a, edge_b) among the edges that meet where they
+// should not: non-neighbours that touch or cross, and neighbours that fold back over
+// each other. Edges are bucketed in a uniform grid, so an outline of short, evenly
+// spaced edges costs O(n). nullopt when the ring is simple.
+std::optional<RingCrossing> find_ring_crossing(const std::vector<Vec2>& ring);
+
+}  // namespace orchid

@@ -1,0 +1,97 @@
+// Outline preprocessing, sculpture paper section 6.3: equal spacing controls the
+// resolution ("lots of small zigzags" otherwise), and line simplification (the
+// paper's [17], Douglas-Peucker) removes the runs of collinear points that gave the
+// paper's Delaunay code flat triangles.
+#include "preprocess/outline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "cutout/triangulate.h"
+#include "geometry/polyline.h"
+#include "geometry/ring_crossing.h"
+
+namespace orchid {
+namespace {
+
+std::string format_point(Vec2 p) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.6g, %.6g)", p.x, p.y);
+  return buf;
+}
+
+std::vector<Vec2> pick(const std::vector<Vec2>& ring, const std::vector<std::size_t>& indices) {
+  std::vector<Vec2> out;
+  out.reserve(indices.size());
+  for (std::size_t i : indices) out.push_back(ring[i]);
+  return out;
+}
+
+}  // namespace
+
+double default_spacing(const std::vector<Vec2>& input) { return perimeter(input) / 96.0; }
+
+std::variant<PreparedOutline, OutlineProblem> prepare_outline(const std::vector<Vec2>& input, double spacing) {
+  std::vector<Vec2> ring = input;
+  const std::vector<std::size_t> original = remove_repeated_points(ring);
+  if (ring.size() < 3) {
+    return OutlineProblem{OutlineProblem::Kind::TooFewPoints, 0, 0, {},
+                          "an outline needs at least 3 distinct points, this one has " + std::to_string(ring.size())};
+  }
+  // Points that all lie on one line enclose nothing; say so rather than "crosses".
+  Box2 box;
+  for (Vec2 p : ring) box.add(p);
+  const double diag = length(box.size());
+  std::size_t far = 0;
+  for (std::size_t i = 1; i < ring.size(); ++i)
+    if (distance(ring[i], ring[0]) > distance(ring[far], ring[0])) far = i;
+  double off_line = 0;
+  for (Vec2 p : ring) off_line = std::max(off_line, distance_to_segment(p, ring[0], ring[far]));
+  if (!(off_line > 1e-9 * diag)) {
+    return OutlineProblem{OutlineProblem::Kind::ZeroArea, 0, 0, {},
+                          "the outline encloses no area (its points lie on a line)"};
+  }
+  if (!ring_is_simple(ring)) {
+    OutlineProblem problem{OutlineProblem::Kind::SelfCrossing, 0, 0, {}, "the outline touches or crosses itself"};
+    if (auto c = find_ring_crossing(ring)) {
+      const std::size_t n = ring.size();
+      problem.point = original[c->edge_a];
+      problem.other_point = original[c->edge_b];
+      problem.where = c->where;
+      problem.message = "the outline crosses itself at " + format_point(c->where) + ": the edge from point " +
+                        std::to_string(original[c->edge_a]) + " to point " +
+                        std::to_string(original[(c->edge_a + 1) % n]) + " meets the edge from point " +
+                        std::to_string(original[c->edge_b]) + " to point " +
+                        std::to_string(original[(c->edge_b + 1) % n]) + " (points count from 0)";
+    }
+    return problem;
+  }
+  const double area = signed_area(ring);
+  if (!(std::fabs(area) > 1e-12 * diag * diag))
+    return OutlineProblem{OutlineProblem::Kind::ZeroArea, 0, 0, {}, "the outline encloses no area"};
+
+  PreparedOutline out;
+  out.spacing = spacing;
+  if (area < 0) {
+    std::reverse(ring.begin(), ring.end());
+    out.reversed = true;
+  }
+  // Simplification can pull a narrow neck shut; halve the tolerance until it does not.
+  std::vector<Vec2> simplified;
+  for (double tolerance = spacing / 10;; tolerance /= 2) {
+    simplified = pick(ring, douglas_peucker_ring(ring, tolerance));
+    if (tolerance < spacing * 1e-6) simplified = ring;
+    if (simplified.size() >= 3 && ring_is_simple(simplified)) break;
+  }
+  // Resampling cuts the gentle turns between corners by a chord; in a neck narrower
+  // than that it could close the neck, so refine until the ring stays simple.
+  for (double step = spacing; step > spacing / 64; step /= 2) {
+    out.ring = resample_ring(simplified, step);
+    if (ring_is_simple(out.ring)) return out;
+  }
+  out.ring = simplified;
+  return out;
+}
+
+}  // namespace orchid

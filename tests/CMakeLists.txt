@@ -1,0 +1,44 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(orchid_test_support STATIC support/shapes.cpp support/mesh_checks.cpp)
+target_include_directories(orchid_test_support PUBLIC support)
+target_link_libraries(orchid_test_support PUBLIC orchid GTest::gtest)
+
+# Unit tests mirror src/.
+add_executable(orchid_tests
+  geometry/polyline_test.cpp
+  geometry/ring_crossing_test.cpp
+  document/json_tree_test.cpp
+  document/read_document_test.cpp
+  preprocess/outline_test.cpp
+  cutout/triangulate_test.cpp
+  cutout/lattice_test.cpp
+  cutout/cutout_surface_test.cpp
+  sculpt/snap_test.cpp
+  flower/flower_test.cpp
+  export/gltf_writer_test.cpp
+  export/output_file_test.cpp
+)
+target_link_libraries(orchid_tests PRIVATE orchid_test_support nlohmann_json::nlohmann_json GTest::gtest_main)
+gtest_discover_tests(orchid_tests DISCOVERY_TIMEOUT 60)
+
+# Whole-program tests: the real executable, the samples, the goldens, real clients.
+set(ORCHIDC $<TARGET_FILE:orchidc>)
+add_test(NAME cli COMMAND ${CMAKE_SOURCE_DIR}/tests/cli_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
+add_test(NAME golden COMMAND ${CMAKE_SOURCE_DIR}/tests/golden_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
+add_test(NAME gltf_validator COMMAND ${CMAKE_SOURCE_DIR}/tests/validator_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
+add_test(NAME schema_accepts_samples COMMAND ${CMAKE_SOURCE_DIR}/tests/schema_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
+add_test(NAME assimp_imports COMMAND ${CMAKE_SOURCE_DIR}/tests/assimp_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
+
+# Every reader has a fuzz target; here its corpus (samples and known-bad inputs) is
+# replayed on every test run, and scripts/fuzz runs it under libFuzzer.
+add_executable(fuzz_document_replay fuzz/fuzz_document.cpp fuzz/replay_main.cpp)
+target_link_libraries(fuzz_document_replay PRIVATE orchid)
+add_test(NAME fuzz_document_corpus COMMAND fuzz_document_replay ${CMAKE_SOURCE_DIR}/samples ${CMAKE_SOURCE_DIR}/tests/data/bad)
+if(ORCHID_FUZZ)
+  add_executable(fuzz_document fuzz/fuzz_document.cpp)
+  target_compile_options(fuzz_document PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_document PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_document PRIVATE orchid)
+endif()

@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+add_executable(orchid_bench
+  preprocess_bench.cpp
+  triangulate_bench.cpp
+)
+target_link_libraries(orchid_bench PRIVATE orchid benchmark::benchmark_main)

@@ -1,0 +1,45 @@
+// Triangulation (sculpture paper 6.1, 6.6) against outline size: n log n with the
+// constraints inserted the DESIGN.md way; the polyline-constraint way, which locates
+// every point in turn, is measured to 1e4 points only, for the ratio.
+#include <benchmark/benchmark.h>
+
+#include "bench_shapes.h"
+#include "cutout/lattice.h"
+#include "cutout/triangulate.h"
+#include "preprocess/outline.h"
+
+namespace orchid {
+namespace {
+
+void BM_TriangulateBoundary(benchmark::State& state) {
+  const auto ring = bench::wavy_outline(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(triangulate_ring(ring));
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_TriangulateBoundary)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oNLogN);
+
+void BM_TriangulateBoundaryPolylineConstraint(benchmark::State& state) {
+  const auto ring = bench::wavy_outline(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(triangulate_ring_as_polyline_constraint(ring));
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_TriangulateBoundaryPolylineConstraint)->RangeMultiplier(10)->Range(1000, 10000)->Unit(benchmark::kMillisecond);
+
+// The whole cutout surface: outline plus an interior lattice whose spacing is chosen so
+// that the interior holds about as many points as the outline (at the outline's own
+// spacing a 1e5-point outline would carry about 1e9 interior points).
+void BM_CutoutSurface(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto input = bench::wavy_outline(n);
+  const double spacing = bench::spacing_for(input);
+  const auto ring = std::get<PreparedOutline>(prepare_outline(input, spacing)).ring;
+  // A lattice of side s over area A has about A / (0.87 s^2) points; pick s for ~n points.
+  const double area = 0.5 * 1.09 * M_PI * 400;  // the wavy outline's area, mm^2
+  const double lattice = std::sqrt(area / (0.866 * static_cast<double>(n)));
+  for (auto _ : state) benchmark::DoNotOptimize(triangulate_ring(ring, interior_lattice(ring, lattice, 0.5 * lattice)));
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_CutoutSurface)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oNLogN);
+
+}  // namespace
+}  // namespace orchid

@@ -1,0 +1,76 @@
+#include "document/json_tree.h"
+
+#include <gtest/gtest.h>
+
+namespace orchid {
+namespace {
+
+std::optional<JsonValue> parse(const std::string& text, Problems& problems) {
+  return parse_json(SourceFile("t.json", text), problems);
+}
+
+TEST(JsonTree, RemembersWhereEveryValueStarts) {
+  Problems problems;
+  const std::string text = "{\n  \"a\": [1, 2.5e1,\n    true],\n  \"bb\" :\"x\"}";
+  auto v = parse(text, problems);
+  ASSERT_TRUE(v) << format_problem(problems.list().at(0));
+  const JsonValue* a = v->find("a");
+  ASSERT_TRUE(a);
+  EXPECT_EQ(text.substr(a->offset, 1), "[");
+  EXPECT_EQ(text.substr(a->items[0].offset, 1), "1");
+  EXPECT_EQ(text.substr(a->items[1].offset, 5), "2.5e1");
+  EXPECT_EQ(text.substr(a->items[2].offset, 4), "true");
+  EXPECT_EQ(text.substr(v->members[1].key_offset, 4), "\"bb\"");
+  EXPECT_EQ(text.substr(v->find("bb")->offset, 3), "\"x\"");
+  EXPECT_TRUE(a->items[0].integral);
+  EXPECT_FALSE(a->items[1].integral);
+  EXPECT_EQ(a->items[1].number, 25);
+}
+
+TEST(JsonTree, PlacesSyntaxErrorsAtTheirLineAndColumn) {
+  Problems problems;
+  EXPECT_FALSE(parse("{\n  \"a\": [1, 2,]\n}", problems));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems.list()[0].line, 2u);
+  EXPECT_EQ(problems.list()[0].column, 14u);  // the stray ]
+  EXPECT_NE(problems.list()[0].message.find("invalid JSON"), std::string::npos);
+}
+
+TEST(JsonTree, RefusesNumbersThatAreNotFinite) {
+  Problems problems;
+  EXPECT_FALSE(parse("[0, 1e999]", problems));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems.list()[0].column, 5u);
+  EXPECT_NE(problems.list()[0].message.find("finite"), std::string::npos);
+}
+
+TEST(JsonTree, RefusesDuplicateKeys) {
+  Problems problems;
+  EXPECT_FALSE(parse("{\"a\": 1, \"a\": 2}", problems));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems.list()[0].column, 10u);
+  EXPECT_NE(problems.list()[0].message.find("duplicate key"), std::string::npos);
+}
+
+TEST(JsonTree, RefusesDeepNestingInsteadOfOverflowingTheStack) {
+  Problems problems;
+  EXPECT_FALSE(parse(std::string(100000, '['), problems));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems.list()[0].message.find("levels deep"), std::string::npos);
+}
+
+TEST(JsonTree, CountsColumnsInCharactersNotBytes) {
+  Problems problems;
+  EXPECT_FALSE(parse("{\"é\": x}", problems));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems.list()[0].column, 7u);
+}
+
+TEST(JsonTree, RefusesTrailingGarbageAndEmptyInput) {
+  Problems p1, p2;
+  EXPECT_FALSE(parse("{} x", p1));
+  EXPECT_FALSE(parse("", p2));
+}
+
+}  // namespace
+}  // namespace orchid

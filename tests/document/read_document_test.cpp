@@ -1,0 +1,145 @@
+#include "document/read_document.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace orchid {
+namespace {
+
+const char* kGood = R"({
+  "format": "orchid/1",
+  "name": "test",
+  "units": "cm",
+  "head": [1, 2],
+  "components": [
+    { "id": "a", "kind": "petal", "outline": [[0, 0], [3, 0], [3, 2]], "detail": 0.5,
+      "layer": 4, "snap": false, "material": { "color": "#ff8000" } },
+    { "id": "b", "kind": "cutout", "outline": [[0, 0], [1, 0], [0, 1]] }
+  ]
+})";
+
+std::optional<Document> read(const std::string& text, Problems& problems) {
+  return read_document(SourceFile("doc.json", text), problems);
+}
+
+// The one problem of reading `text`, with its place.
+Problem only_problem(const std::string& text) {
+  Problems problems;
+  EXPECT_FALSE(read(text, problems).has_value());
+  EXPECT_EQ(problems.size(), 1u);
+  for (const Problem& p : problems.list()) std::cerr << format_problem(p) << "\n";
+  return problems.empty() ? Problem{} : problems.list()[0];
+}
+
+TEST(ReadDocument, ReadsEveryCutoutField) {
+  Problems problems;
+  auto doc = read(kGood, problems);
+  ASSERT_TRUE(doc);
+  EXPECT_EQ(doc->name, "test");
+  EXPECT_EQ(doc->units, Units::Centimetres);
+  EXPECT_EQ(doc->head, (Vec2{1, 2}));
+  ASSERT_EQ(doc->components.size(), 2u);
+  const Component& a = doc->components[0];
+  EXPECT_EQ(a.id, "a");
+  EXPECT_EQ(a.kind, ComponentKind::Petal);
+  EXPECT_EQ(a.outline.points.size(), 3u);
+  EXPECT_EQ(*a.detail, 0.5);
+  EXPECT_EQ(a.layer, 4);
+  EXPECT_FALSE(a.snap);
+  EXPECT_NEAR(a.material.color.r, 1.0, 1e-12);
+  EXPECT_NEAR(a.material.color.g, 0.2158605, 1e-6);  // sRGB 0x80 in linear light
+  EXPECT_NEAR(a.material.color.b, 0.0, 1e-12);
+  const Component& b = doc->components[1];
+  EXPECT_EQ(b.layer, default_layer(ComponentKind::Cutout));
+  EXPECT_TRUE(b.snap);
+  EXPECT_FALSE(b.detail.has_value());
+}
+
+TEST(ReadDocument, DefaultsTheNameToTheFileStemAndUnitsToMillimetres) {
+  Problems problems;
+  auto doc = read_document(SourceFile("dir/mitten.json",
+                                      R"({"format": "orchid/1", "components": [{"id": "m", "kind": "cutout",
+                                          "outline": [[0,0],[1,0],[0,1]]}]})"),
+                           problems);
+  ASSERT_TRUE(doc);
+  EXPECT_EQ(doc->name, "mitten");
+  EXPECT_EQ(doc->units, Units::Millimetres);
+  EXPECT_DOUBLE_EQ(metres_per_unit(Units::Pixels), 0.0254 / 96);
+}
+
+TEST(ReadDocument, RefusesAnUnknownKeyAtItsPlaceAndSuggestsTheNearOne) {
+  const Problem p = only_problem(R"({"format": "orchid/1", "components": [
+    {"id": "m", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]], "sanp": false}]})");
+  EXPECT_EQ(p.line, 2u);
+  EXPECT_EQ(p.column, 67u);
+  EXPECT_EQ(p.component, "m");
+  EXPECT_NE(p.message.find("did you mean \"snap\""), std::string::npos) << p.message;
+}
+
+TEST(ReadDocument, NamesTheComponentAndPointOfAWrongNumber) {
+  const Problem p = only_problem(R"({"format": "orchid/1", "components": [
+    {"id": "m", "kind": "cutout", "outline": [[0,0],[1,"x"],[0,1]]}]})");
+  EXPECT_EQ(p.line, 2u);
+  EXPECT_EQ(p.column, 56u);  // the "x"
+  EXPECT_EQ(p.component, "m");
+  EXPECT_NE(p.message.find("point 1"), std::string::npos) << p.message;
+}
+
+TEST(ReadDocument, RefusesUnknownKindsBadIdsAndDuplicateIds) {
+  EXPECT_NE(only_problem(R"({"format": "orchid/1", "components": [{"id": "m", "kind": "leaf", "outline": [[0,0],[1,0],[0,1]]}]})")
+                .message.find("unknown kind"),
+            std::string::npos);
+  EXPECT_NE(only_problem(R"({"format": "orchid/1", "components": [{"id": "m m", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}]})")
+                .message.find("\"id\" must be"),
+            std::string::npos);
+  const Problem dup = only_problem(R"({"format": "orchid/1", "components": [
+      {"id": "m", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]},
+      {"id": "m", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}]})");
+  EXPECT_EQ(dup.line, 3u);
+  EXPECT_NE(dup.message.find("duplicate id"), std::string::npos);
+}
+
+TEST(ReadDocument, RefusesAWrongFormatUnitsAndLayer) {
+  EXPECT_NE(only_problem(R"({"format": "orchid/2", "components": [{"id": "m", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}]})")
+                .message.find("unsupported format"),
+            std::string::npos);
+  EXPECT_NE(only_problem(R"({"format": "orchid/1", "units": "in", "components": [{"id": "m", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}]})")
+                .message.find("unknown units"),
+            std::string::npos);
+  EXPECT_NE(only_problem(R"({"format": "orchid/1", "components": [{"id": "m", "kind": "cutout", "layer": 1.5, "outline": [[0,0],[1,0],[0,1]]}]})")
+                .message.find("whole number"),
+            std::string::npos);
+  EXPECT_NE(only_problem(R"({"format": "orchid/1", "components": [{"id": "m", "kind": "cutout", "detail": -1, "outline": [[0,0],[1,0],[0,1]]}]})")
+                .message.find("positive"),
+            std::string::npos);
+}
+
+TEST(ReadDocument, ReportsEveryProblemNotJustTheFirst) {
+  Problems problems;
+  EXPECT_FALSE(read(R"({"format": "orchid/1", "colour": 1, "components": [
+      {"id": "a", "kind": "cutout"}, {"kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}]})",
+                    problems));
+  EXPECT_EQ(problems.size(), 3u);  // unknown key, missing outline, missing id
+}
+
+TEST(ReadDocument, SaysWhatIsNotSupportedYet) {
+  const Problem p = only_problem(R"({"format": "orchid/1", "components": [
+      {"id": "s", "kind": "sepal", "axis": [[0,0],[0,1]], "outline": [[0,0],[1,0],[0,1]]}]})");
+  EXPECT_NE(p.message.find("not supported"), std::string::npos);
+}
+
+TEST(LoadSource, TellsAMissingFileFromBadData) {
+  Problems problems;
+  EXPECT_FALSE(read_document_file("/nonexistent/doc.json", problems));
+  EXPECT_EQ(problems.worst(), ProblemKind::CannotOpen);
+}
+
+TEST(LoadSource, RefusesAFileOverTheSizeLimit) {
+  Problems problems;
+  EXPECT_FALSE(load_source("/proc/self/exe", 16, problems));
+  EXPECT_EQ(problems.worst(), ProblemKind::BadInput);
+}
+
+}  // namespace
+}  // namespace orchid

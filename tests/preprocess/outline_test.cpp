@@ -1,0 +1,73 @@
+#include "preprocess/outline.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cutout/triangulate.h"
+#include "geometry/polyline.h"
+#include "shapes.h"
+
+namespace orchid {
+namespace {
+
+TEST(PrepareOutline, OrientsAClockwiseOutlineCounterClockwise) {
+  auto cw = test::rectangle(10, 5);
+  std::reverse(cw.begin(), cw.end());
+  auto result = prepare_outline(cw, 1.0);
+  ASSERT_TRUE(std::holds_alternative<PreparedOutline>(result));
+  const auto& out = std::get<PreparedOutline>(result);
+  EXPECT_TRUE(out.reversed);
+  EXPECT_NEAR(signed_area(out.ring), 50, 1e-9);
+}
+
+TEST(PrepareOutline, ResamplesAJitteryStrokeToEqualSpacingAndSmoothsIt) {
+  // A hand-drawn circle: 4000 points with 0.01 mm of zigzag.
+  auto ring = test::circle(4000, 10);
+  for (std::size_t i = 0; i < ring.size(); ++i) ring[i] = ring[i] * (1 + ((i % 2) ? 0.001 : -0.001));
+  auto result = prepare_outline(ring, 1.0);
+  ASSERT_TRUE(std::holds_alternative<PreparedOutline>(result));
+  const auto& out = std::get<PreparedOutline>(result).ring;
+  EXPECT_NEAR(double(out.size()), 2 * M_PI * 10, 2);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    EXPECT_NEAR(distance(out[i], out[(i + 1) % out.size()]), 1.0, 0.05);
+    EXPECT_NEAR(length(out[i]), 10, 0.1);
+  }
+}
+
+TEST(PrepareOutline, RefusesFewerThanThreeDistinctPoints) {
+  auto r = prepare_outline({{0, 0}, {1, 1}, {1, 1}, {0, 0}}, 1.0);
+  ASSERT_TRUE(std::holds_alternative<OutlineProblem>(r));
+  EXPECT_EQ(std::get<OutlineProblem>(r).kind, OutlineProblem::Kind::TooFewPoints);
+}
+
+TEST(PrepareOutline, RefusesAZeroAreaOutline) {
+  auto r = prepare_outline({{0, 0}, {1, 1}, {2, 2}, {3, 3}}, 1.0);
+  ASSERT_TRUE(std::holds_alternative<OutlineProblem>(r));
+  EXPECT_EQ(std::get<OutlineProblem>(r).kind, OutlineProblem::Kind::ZeroArea);
+}
+
+TEST(PrepareOutline, SaysWhereASelfCrossingOutlineCrosses) {
+  // A figure eight drawn with a repeated point, so indices must map back to the input.
+  const std::vector<Vec2> eight{{0, 0}, {0, 0}, {4, 4}, {4, 0}, {0, 4}};
+  auto r = prepare_outline(eight, 1.0);
+  ASSERT_TRUE(std::holds_alternative<OutlineProblem>(r));
+  const auto& p = std::get<OutlineProblem>(r);
+  EXPECT_EQ(p.kind, OutlineProblem::Kind::SelfCrossing);
+  EXPECT_EQ(p.point, 0u);
+  EXPECT_EQ(p.other_point, 3u);
+  EXPECT_NEAR(p.where.x, 2, 1e-12);
+  EXPECT_NEAR(p.where.y, 2, 1e-12);
+  EXPECT_NE(p.message.find("(2, 2)"), std::string::npos) << p.message;
+}
+
+TEST(PrepareOutline, KeepsANarrowNeckOpen) {
+  // A neck 0.02 wide, far under the simplification tolerance of a 1.0 spacing.
+  std::vector<Vec2> ring{{0, 0}, {10, 0}, {10, 4.99}, {5, 4.99}, {5, 5.01}, {10, 5.01}, {10, 10}, {0, 10}};
+  auto r = prepare_outline(ring, 1.0);
+  ASSERT_TRUE(std::holds_alternative<PreparedOutline>(r));
+  EXPECT_TRUE(ring_is_simple(std::get<PreparedOutline>(r).ring));
+}
+
+}  // namespace
+}  // namespace orchid
