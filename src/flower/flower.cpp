@@ -3,6 +3,7 @@
 #include "flower/flower.h"
 
 #include <cmath>
+#include <cstdio>
 #include <variant>
 
 #include "cutout/cutout_surface.h"
@@ -13,6 +14,12 @@
 
 namespace orchid {
 namespace {
+
+std::string number_text(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
 
 Color default_color(ComponentKind kind) {
   // Linear RGB of pale tepal colours, and off-white paper for a plain cutout.
@@ -56,13 +63,13 @@ std::optional<Part> build_part(const Document& doc, const Component& c, Problems
   }
   const double outline_points = perimeter(input) / spacing;
   if (outline_points > limits.max_outline_points)
-    return fail(c.outline.offset, "a detail of " + std::to_string(spacing) + " would put " +
+    return fail(c.outline.offset, "a detail of " + number_text(spacing) + " would put " +
                                       std::to_string(static_cast<long long>(outline_points)) +
                                       " points on the outline, more than the limit of " +
                                       std::to_string(static_cast<long long>(limits.max_outline_points)));
   const double surface_points = estimate_lattice_points(signed_area(input), spacing);
   if (surface_points > limits.max_surface_points)
-    return fail(c.outline.offset, "a detail of " + std::to_string(spacing) + " would put about " +
+    return fail(c.outline.offset, "a detail of " + number_text(spacing) + " would put about " +
                                       std::to_string(static_cast<long long>(surface_points)) +
                                       " points inside the outline, more than the limit of " +
                                       std::to_string(static_cast<long long>(limits.max_surface_points)));

@@ -1,4 +1,4 @@
-// Validates JSON documents against a JSON Schema (draft 2020-12 or 07) with ajv.
+// Validates JSON documents against a JSON Schema (draft 2020-12) with ajv.
 // usage: node validate-schema.js SCHEMA.json DOC.json...   (exit 1 if any document fails)
 'use strict';
 const fs = require('fs');
@@ -9,21 +9,12 @@ if (!schemaFile || docs.length === 0) {
   console.error('usage: validate-schema.js SCHEMA.json DOC.json...');
   process.exit(64);
 }
-const schemas = JSON.parse(fs.readFileSync(schemaFile, 'utf8'));
 const ajv = new Ajv2020({ allErrors: true, strict: true });
-// The file holds one schema per format, keyed by the format's name.
-const validators = {};
-for (const [format, schema] of Object.entries(schemas)) validators[format] = ajv.compile(schema);
+const validate = ajv.compile(JSON.parse(fs.readFileSync(schemaFile, 'utf8')));
 
 let ok = true;
 for (const doc of docs) {
   const value = JSON.parse(fs.readFileSync(doc, 'utf8'));
-  const validate = validators[value.format];
-  if (!validate) {
-    console.log(`${doc}: no schema for format ${JSON.stringify(value.format)}`);
-    ok = false;
-    continue;
-  }
   if (validate(value)) {
     console.log(`${doc}: valid ${value.format}`);
   } else {
