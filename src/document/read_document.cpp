@@ -6,11 +6,11 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <initializer_list>
-#include <regex>
 
 #include "document/json_tree.h"
 
@@ -56,6 +56,17 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
     }
   }
   return row[b.size()];
+}
+
+bool is_id(const std::string& s) {
+  return !s.empty() && s.size() <= 64 && std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+}
+
+bool is_hex_color(const std::string& s) {
+  return (s.size() == 4 || s.size() == 7) && s[0] == '#' &&
+         std::all_of(s.begin() + 1, s.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; });
 }
 
 std::string quoted_list(const std::vector<std::string>& names) {
@@ -159,8 +170,7 @@ class Reader {
 
   std::optional<Color> color(const JsonValue& v) {
     if (!expect(v, JsonValue::Type::String, "\"color\"")) return std::nullopt;
-    static const std::regex hex("#([0-9a-fA-F]{6}|[0-9a-fA-F]{3})");
-    if (!std::regex_match(v.string, hex)) {
+    if (!is_hex_color(v.string)) {
       error(v.offset, "\"color\" must be \"#rrggbb\" or \"#rgb\", not \"" + v.string + "\"");
       return std::nullopt;
     }
@@ -213,10 +223,9 @@ std::optional<Component> Reader::component(const JsonValue& v, std::size_t index
   Component c;
   c.offset = v.offset;
 
-  static const std::regex id_pattern("[A-Za-z0-9_-]{1,64}");
   if (const JsonValue* id = keys.take("id")) {
     if (expect(*id, JsonValue::Type::String, "\"id\"")) {
-      if (std::regex_match(id->string, id_pattern)) {
+      if (is_id(id->string)) {
         c.id = id->string;
         component_ = c.id;
       } else {
