@@ -88,10 +88,23 @@ std::vector<std::size_t> douglas_peucker_ring(const std::vector<Vec2>& ring, dou
   std::size_t far = 1;
   for (std::size_t i = 2; i < n; ++i)
     if (distance(ring[i], ring[0]) > distance(ring[far], ring[0])) far = i;
+  // Further anchors every kMaxChain points bound the cost: Douglas-Peucker is
+  // O(n log n) on a drawn stroke but O(n^2) when each split peels off one point, and a
+  // hostile 2e6-point outline must not hang. An extra kept point costs nothing here,
+  // since the ring is resampled afterwards.
+  constexpr std::size_t kMaxChain = 1024;
+  std::vector<std::size_t> anchors{0};
+  for (std::size_t i = kMaxChain; i < n; i += kMaxChain) {
+    if (far > anchors.back() && far < i) anchors.push_back(far);
+    anchors.push_back(i);
+  }
+  if (far > anchors.back()) anchors.push_back(far);
+  anchors.push_back(n);  // point 0 again, unwrapped
   std::vector<char> keep(n, 0);
-  keep[0] = keep[far] = 1;
-  simplify_chain(ring, 0, far, tolerance, keep);
-  simplify_chain(ring, far, n, tolerance, keep);
+  for (std::size_t a = 0; a + 1 < anchors.size(); ++a) {
+    keep[anchors[a] % n] = 1;
+    simplify_chain(ring, anchors[a], anchors[a + 1], tolerance, keep);
+  }
   for (std::size_t i = 0; i < n; ++i)
     if (keep[i]) kept.push_back(i);
   return kept;

@@ -23,8 +23,9 @@ std::vector<std::size_t> remove_repeated_points(std::vector<Vec2>& ring);
 
 // Douglas-Peucker (Douglas and Peucker 1973, the paper's [17]) on a ring: keeps the
 // points needed so that no dropped point lies farther than `tolerance` from the
-// simplified ring. The ring is split at its point 0 and the point farthest from it,
-// and each half is simplified iteratively (no recursion, so 1e6 points are safe).
+// simplified ring. The ring is split at its point 0, the point farthest from it and
+// every 1024th point, and each chain is simplified iteratively (no recursion, and at
+// worst O(1024 n) for an outline that makes Douglas-Peucker quadratic).
 // Returns the indices of the kept points in increasing order.
 std::vector<std::size_t> douglas_peucker_ring(const std::vector<Vec2>& ring, double tolerance);
 

@@ -90,8 +90,14 @@ std::optional<RingCrossing> find_ring_crossing(const std::vector<Vec2>& ring) {
       for (auto y = y0; y <= y1; ++y)
         grid[(static_cast<std::uint64_t>(x) << 32) ^ static_cast<std::uint64_t>(y)].push_back(static_cast<std::uint32_t>(i));
   }
+  // Many long edges through one cell would make this quadratic; past a budget of pair
+  // tests the answer is the best crossing found so far (or none: the caller then says
+  // only that the outline crosses itself).
+  std::size_t budget = 50'000'000;
   for (const auto& [key, edges] : grid) {
     for (std::size_t p = 0; p < edges.size(); ++p) {
+      if (budget < edges.size()) return best;
+      budget -= edges.size();
       for (std::size_t q = p + 1; q < edges.size(); ++q) {
         const std::size_t i = edges[p], j = edges[q];
         if ((i + 1) % n == j || (j + 1) % n == i) continue;  // neighbours, handled above

@@ -1,6 +1,6 @@
 // Triangulation (sculpture paper 6.1, 6.6) against outline size: n log n with the
 // constraints inserted the DESIGN.md way; the polyline-constraint way, which locates
-// every point in turn, is measured to 1e4 points only, for the ratio.
+// every point in turn, is measured to 1e5 points, for the ratio.
 #include <benchmark/benchmark.h>
 
 #include "bench_shapes.h"
@@ -23,7 +23,9 @@ void BM_TriangulateBoundaryPolylineConstraint(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(triangulate_ring_as_polyline_constraint(ring));
   state.SetComplexityN(state.range(0));
 }
+// At 1e5 points one run takes tens of seconds: three single runs are enough for a median.
 BENCHMARK(BM_TriangulateBoundaryPolylineConstraint)->RangeMultiplier(10)->Range(1000, 10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TriangulateBoundaryPolylineConstraint)->Arg(100000)->Iterations(1)->Repetitions(3)->Unit(benchmark::kMillisecond);
 
 // The whole cutout surface: outline plus an interior lattice whose spacing is chosen so
 // that the interior holds about as many points as the outline (at the outline's own
