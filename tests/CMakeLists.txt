@@ -35,7 +35,8 @@ add_test(NAME assimp_imports COMMAND ${CMAKE_SOURCE_DIR}/tests/assimp_test.sh ${
 # replayed on every test run, and scripts/fuzz runs it under libFuzzer.
 add_executable(fuzz_document_replay fuzz/fuzz_document.cpp fuzz/replay_main.cpp)
 target_link_libraries(fuzz_document_replay PRIVATE orchid)
-add_test(NAME fuzz_document_corpus COMMAND fuzz_document_replay ${CMAKE_SOURCE_DIR}/samples ${CMAKE_SOURCE_DIR}/tests/data/bad)
+add_test(NAME fuzz_document_corpus COMMAND fuzz_document_replay ${CMAKE_SOURCE_DIR}/samples ${CMAKE_SOURCE_DIR}/tests/data/bad
+         ${CMAKE_SOURCE_DIR}/tests/data/fuzz)
 if(ORCHID_FUZZ)
   add_executable(fuzz_document fuzz/fuzz_document.cpp)
   target_compile_options(fuzz_document PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -86,9 +86,12 @@ std::variant<PreparedOutline, OutlineProblem> prepare_outline(const std::vector<
   }
   // Resampling cuts the gentle turns between corners by a chord; in a neck narrower
   // than that it could close the neck, so refine until the ring stays simple.
-  for (double step = spacing; step > spacing / 64; step /= 2) {
+  // A spacing as long as the outline itself would resample it to a line: keep at least
+  // sixteen points around it, whatever `detail` says.
+  const double longest = perimeter(simplified) / 16;
+  for (double step = std::min(spacing, longest); step > std::min(spacing, longest) / 64; step /= 2) {
     out.ring = resample_ring(simplified, step);
-    if (ring_is_simple(out.ring)) return out;
+    if (out.ring.size() >= 3 && signed_area(out.ring) > 0 && ring_is_simple(out.ring)) return out;
   }
   out.ring = simplified;
   return out;

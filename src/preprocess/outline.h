@@ -29,7 +29,8 @@ struct OutlineProblem {
 // Removes repeated points, refuses fewer than three distinct points, a zero area or a
 // self-crossing, orients the ring counter-clockwise, simplifies it with
 // Douglas-Peucker (tolerance spacing / 10, halved while the simplification would make
-// the ring cross itself) and resamples it to equal spacing (corners kept).
+// the ring cross itself) and resamples it to equal spacing (corners kept), at most a
+// sixteenth of the perimeter apart so that a coarse spacing cannot flatten the ring.
 // `spacing` must be positive and finite.
 std::variant<PreparedOutline, OutlineProblem> prepare_outline(const std::vector<Vec2>& input, double spacing);
 

@@ -69,5 +69,17 @@ TEST(PrepareOutline, KeepsANarrowNeckOpen) {
   EXPECT_TRUE(ring_is_simple(std::get<PreparedOutline>(r).ring));
 }
 
+TEST(PrepareOutline, KeepsAShapeSmallerThanItsSpacing) {
+  // Found by the fuzzer: a 4-point sliver with a spacing longer than itself was
+  // resampled to 2 points, which CGAL then refused.
+  const std::vector<Vec2> sliver{{2.0, -3.46}, {2.83, -2.83}, {3.46, -2.0}, {3.86, -1.04}};
+  auto r = prepare_outline(sliver, 5.5);
+  ASSERT_TRUE(std::holds_alternative<PreparedOutline>(r));
+  const auto& ring = std::get<PreparedOutline>(r).ring;
+  EXPECT_GE(ring.size(), 16u);
+  EXPECT_TRUE(ring_is_simple(ring));
+  EXPECT_GT(signed_area(ring), 0);
+}
+
 }  // namespace
 }  // namespace orchid
