@@ -30,6 +30,19 @@ int main(int argc, char** argv) {
   add_check(app, exit_code);
   add_schema(app, exit_code);
 
+  // CLI11 would say only "A subcommand is required" for a misspelt one.
+  auto is_command = [&app](const char* name) {
+    try {
+      return app.get_subcommand(name) != nullptr;
+    } catch (const CLI::OptionNotFound&) {
+      return false;
+    }
+  };
+  if (argc > 1 && argv[1][0] != '-' && !is_command(argv[1])) {
+    std::fprintf(stderr, "orchidc: error: unknown command '%s' (the commands are build, check and schema; "
+                         "see orchidc --help)\n", argv[1]);
+    return kUsage;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

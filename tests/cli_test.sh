@@ -20,6 +20,7 @@ bad_doc=$root/tests/data/bad/self-crossing.json
 
 expect_exit "no subcommand is a usage error" 64 "$orchidc"
 expect_exit "an unknown subcommand is a usage error" 64 "$orchidc" fold
+grep -q "unknown command 'fold'" "$tmp/err" && ok "it names the unknown command" || bad "unknown command message: $(cat "$tmp/err")"
 expect_exit "an unknown option is a usage error" 64 "$orchidc" build "$sample" -o "$tmp/a.glb" --frobnicate
 expect_exit "build without -o is a usage error" 64 "$orchidc" build "$sample"
 expect_exit "an output of unknown format is a usage error" 64 "$orchidc" build "$sample" -o "$tmp/a.obj"
@@ -52,6 +53,10 @@ expect_exit "when one output fails none is written" 73 "$orchidc" build "$sample
 head -c 70000000 /dev/zero | tr '\0' ' ' >"$tmp/huge.json"
 expect_exit "a huge file is refused as bad data" 65 "$orchidc" check "$tmp/huge.json"
 rm -f "$tmp/huge.json"
+
+python3 -c 'import json; print(json.dumps({"format": "orchid/1", "components": [{"id": "c%d" % i, "kind": "cutout", "outline": [[0, 0], [1, 1], [2, 2]]} for i in range(250)]}))' >"$tmp/many.json"
+expect_exit "many bad components are bad data" 65 "$orchidc" check "$tmp/many.json"
+[ "$(grep -c ': error: ' "$tmp/err")" -eq 100 ] && grep -q '^\.\.\. and 150 more problems$' "$tmp/err" && ok "the first 100 problems are printed, the rest counted" || bad "problem cap: $(tail -2 "$tmp/err")"
 
 expect_exit "check accepts a good document" 0 "$orchidc" check "$sample"
 grep -q ": ok" "$tmp/out" && ok "check says ok" || bad "check did not say ok"

@@ -54,7 +54,8 @@ struct Component {
   ComponentKind kind = ComponentKind::Cutout;
   SurfaceKind surface = SurfaceKind::Cutout;
   Stroke outline;
-  std::optional<double> detail;  // interior lattice spacing, document units
+  std::optional<double> detail;  // outline and interior spacing, document units
+  std::size_t detail_offset = 0;
   int layer = 0;
   bool snap = true;
   Material material;

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <iterator>
+#include <unordered_set>
 
 #include <nlohmann/json.hpp>
 
@@ -90,13 +91,15 @@ class TreeBuilder {
   bool start_object(std::size_t /*n*/) { return open(JsonValue::Type::Object); }
   bool key(std::string& k) {
     const std::size_t at = start();
-    JsonValue& object = *stack_.back();
-    for (const JsonMember& m : object.members)
-      if (m.key == k) {
-        const auto first = source_.line_column(m.key_offset);
-        return fail(at, "duplicate key \"" + k + "\" (first at line " + std::to_string(first.line) + ", column " +
-                            std::to_string(first.column) + ")");
-      }
+    if (!keys_.back().insert(k).second) {
+      const JsonValue& object = *stack_.back();
+      for (const JsonMember& m : object.members)
+        if (m.key == k) {
+          const auto first = source_.line_column(m.key_offset);
+          return fail(at, "duplicate key \"" + k + "\" (first at line " + std::to_string(first.line) + ", column " +
+                              std::to_string(first.column) + ")");
+        }
+    }
     pending_key_ = std::move(k);
     pending_key_offset_ = at;
     mark();
@@ -106,8 +109,11 @@ class TreeBuilder {
   bool start_array(std::size_t /*n*/) { return open(JsonValue::Type::Array); }
   bool end_array() { return close(); }
   bool parse_error(std::size_t position, const std::string& token, const nlohmann::detail::exception& ex) {
-    if (ex.id == 406)  // out_of_range.406: a number too large for a double, such as 1e999
+    if (ex.id == 406) {  // out_of_range.406: a number too large for a double, such as 1e999
+      // Kept as an infinity so that the reader can say which component it is in. The
+      // parser stops here, though, so this can only be reported as it stands.
       return fail(start(), "number out of range (not a finite double): " + token);
+    }
     // "[json.exception.parse_error.101] parse error at line 1, column 5: syntax error ..."
     std::string what = ex.what();
     if (auto bracket = what.find("] "); what.rfind("[json.exception", 0) == 0 && bracket != std::string::npos)
@@ -138,7 +144,6 @@ class TreeBuilder {
 
   bool number(double x, bool integral) {
     const std::size_t at = start();
-    if (!std::isfinite(x)) return fail(at, "number out of range (not a finite double)");
     JsonValue v;
     v.type = JsonValue::Type::Number;
     v.number = x;
@@ -155,6 +160,8 @@ class TreeBuilder {
   // Adds a finished scalar (or opened container) to its parent, returns false on error.
   bool place(JsonValue v) {
     mark();
+    if (++values_ > limits_.max_values)
+      return fail(v.offset, "more than " + std::to_string(limits_.max_values) + " values in one document");
     if (stack_.empty()) {
       root_ = std::move(v);
       done_ = root_.type != JsonValue::Type::Array && root_.type != JsonValue::Type::Object;
@@ -175,7 +182,8 @@ class TreeBuilder {
     JsonValue v;
     v.type = type;
     v.offset = start();
-    place(std::move(v));
+    if (!place(std::move(v))) return false;
+    keys_.emplace_back();
     if (stack_.empty()) {
       stack_.push_back(&root_);
     } else {
@@ -188,6 +196,7 @@ class TreeBuilder {
   bool close() {
     mark();
     stack_.pop_back();
+    keys_.pop_back();
     if (stack_.empty()) done_ = true;
     return true;
   }
@@ -200,6 +209,8 @@ class TreeBuilder {
   // Pointers into the tree under construction: only the innermost container grows,
   // so the pointers to its ancestors stay valid.
   std::vector<JsonValue*> stack_;
+  std::vector<std::unordered_set<std::string>> keys_;  // the keys of each open container, for duplicates
+  std::size_t values_ = 0;
   JsonValue root_;
   std::string pending_key_;
   std::size_t pending_key_offset_ = 0;

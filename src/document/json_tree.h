@@ -18,7 +18,7 @@ struct JsonValue {
   enum class Type { Null, Bool, Number, String, Array, Object };
   Type type = Type::Null;
   bool boolean = false;
-  double number = 0;
+  double number = 0;       // may be infinite (1e999): the reader refuses it where it knows the component
   bool integral = false;  // the number was written without fraction or exponent
   std::string string;
   std::vector<JsonValue> items;     // Array
@@ -38,11 +38,13 @@ struct JsonMember {
 const char* json_type_name(JsonValue::Type type);
 
 struct JsonLimits {
-  std::size_t max_depth = 64;  // nesting of arrays and objects
+  std::size_t max_depth = 64;           // nesting of arrays and objects
+  std::size_t max_values = 6'000'000;   // every number, string, array... (one 2e6-point stroke is 6e6)
 };
 
 // Parses the whole of `source`. On failure adds a problem with its place (syntax
-// errors, numbers out of range, duplicate keys, too deep) and returns nullopt.
+// errors, duplicate keys, too deep, too many values) and returns nullopt. Numbers too
+// large for a double are kept as infinities, for the reader to refuse in context.
 std::optional<JsonValue> parse_json(const SourceFile& source, Problems& problems, JsonLimits limits = {});
 
 }  // namespace orchid

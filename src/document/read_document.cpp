@@ -43,6 +43,8 @@ std::optional<SourceFile> load_source(const std::string& path, std::size_t max_b
 
 namespace {
 
+constexpr double kMaxCoordinateMetres = 1000.0;
+
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -130,7 +132,25 @@ class Reader {
 
   std::optional<double> number(const JsonValue& v, const std::string& what) {
     if (!expect(v, JsonValue::Type::Number, what)) return std::nullopt;
+    if (!std::isfinite(v.number)) {
+      error(v.offset, what + " is out of range (not a finite number)");
+      return std::nullopt;
+    }
     return v.number;
+  }
+
+  // A canvas coordinate: finite, and within a kilometre of the origin, which keeps every
+  // product in the geometry finite and every position representable in glTF's floats.
+  std::optional<double> coordinate(const JsonValue& v, const std::string& what) {
+    auto x = number(v, what);
+    if (x && std::fabs(*x) * metres_per_unit_ > kMaxCoordinateMetres) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, " is %g, too far from the origin (at most %g %s)", *x,
+                    kMaxCoordinateMetres / metres_per_unit_, units_name_);
+      error(v.offset, what + buf);
+      return std::nullopt;
+    }
+    return x;
   }
 
   std::optional<Vec2> point(const JsonValue& v, const std::string& what) {
@@ -139,7 +159,7 @@ class Reader {
       error(v.offset, what + " must be a point [x, y], not " + std::to_string(v.items.size()) + " numbers");
       return std::nullopt;
     }
-    auto x = number(v.items[0], what + " x"), y = number(v.items[1], what + " y");
+    auto x = coordinate(v.items[0], what + " x"), y = coordinate(v.items[1], what + " y");
     if (!x || !y) return std::nullopt;
     return Vec2{*x, *y};
   }
@@ -195,6 +215,8 @@ class Reader {
   Problems& problems_;
   ReadLimits limits_;
   std::string component_;  // the id of the component being read, for messages
+  double metres_per_unit_ = 0.001;
+  const char* units_name_ = "mm";
 };
 
 std::optional<Material> Reader::material(const JsonValue& v) {
@@ -268,6 +290,7 @@ std::optional<Component> Reader::component(const JsonValue& v, std::size_t index
   }
 
   if (const JsonValue* detail = keys.take("detail")) {
+    c.detail_offset = detail->offset;
     if (auto d = number(*detail, "\"detail\"")) {
       if (*d > 0)
         c.detail = *d;
@@ -279,7 +302,7 @@ std::optional<Component> Reader::component(const JsonValue& v, std::size_t index
   c.layer = default_layer(c.kind);
   if (const JsonValue* layer = keys.take("layer")) {
     if (auto l = number(*layer, "\"layer\"")) {
-      if (layer->integral && *l >= 0 && *l <= 15)
+      if (std::floor(*l) == *l && *l >= 0 && *l <= 15)  // 1.0 is a whole number, as in JSON Schema
         c.layer = static_cast<int>(*l);
       else
         error(layer->offset, "\"layer\" must be a whole number from 0 (back) to 15 (front)");
@@ -337,6 +360,8 @@ std::optional<Document> Reader::document(const JsonValue& root) {
       bool found = false;
       for (const auto& [n, u] : names)
         if (units->string == n) doc.units = u, found = true;
+      metres_per_unit_ = metres_per_unit(doc.units);
+      units_name_ = orchid::units_name(doc.units);
       if (!found) error(units->offset, "unknown units \"" + units->string + "\" (expected \"mm\", \"cm\", \"m\" or \"px\")");
     }
   }

@@ -14,7 +14,9 @@ SourceFile::LineColumn SourceFile::line_column(std::size_t offset) const {
   offset = std::min(offset, text_.size());
   const auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset) - 1;
   std::size_t column = 1;
-  for (std::size_t i = *it; i < offset; ++i)
+  std::size_t from = *it;
+  if (from == 0 && text_.compare(0, 3, "\xEF\xBB\xBF") == 0) from = std::min<std::size_t>(3, offset);  // a UTF-8 BOM is no column
+  for (std::size_t i = from; i < offset; ++i)
     if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++column;  // skip UTF-8 continuation bytes
   return {static_cast<std::size_t>(it - line_starts_.begin()) + 1, column};
 }
@@ -32,7 +34,20 @@ std::string format_problem(const Problem& p) {
   return out;
 }
 
+void Problems::add(Problem p) {
+  if (full()) {
+    ++dropped_;
+    if (p.kind != ProblemKind::BadInput) worst_dropped_ = p.kind;
+    return;
+  }
+  list_.push_back(std::move(p));
+}
+
 void Problems::at(const SourceFile& source, std::size_t offset, std::string component, std::string message) {
+  if (full()) {
+    ++dropped_;
+    return;
+  }
   const auto lc = source.line_column(offset);
   add({ProblemKind::BadInput, source.path(), lc.line, lc.column, std::move(component), std::move(message)});
 }
@@ -47,7 +62,7 @@ ProblemKind Problems::worst() const {
     }
     return 0;
   };
-  ProblemKind worst = ProblemKind::BadInput;
+  ProblemKind worst = worst_dropped_;
   for (const Problem& p : list_)
     if (rank(p.kind) > rank(worst)) worst = p.kind;
   return worst;

@@ -44,20 +44,27 @@ struct Problem {
 // "FILE:LINE:COL: error: component 'ID': MESSAGE", leaving out what is unknown.
 std::string format_problem(const Problem& p);
 
-// Collects problems; the library never prints.
+// Collects problems; the library never prints. Past `kMaxKept` problems are only
+// counted, so that a file of a million mistakes neither floods the terminal nor costs
+// a million line lookups.
 class Problems {
  public:
-  void add(Problem p) { list_.push_back(std::move(p)); }
+  static constexpr std::size_t kMaxKept = 100;
+  void add(Problem p);
   // A BadInput problem at a byte offset of `source`.
   void at(const SourceFile& source, std::size_t offset, std::string component, std::string message);
   bool empty() const { return list_.empty(); }
-  std::size_t size() const { return list_.size(); }
+  bool full() const { return list_.size() >= kMaxKept; }
+  std::size_t size() const { return list_.size() + dropped_; }  // kept and dropped
+  std::size_t dropped() const { return dropped_; }
   const std::vector<Problem>& list() const { return list_; }
   // The most serious kind: cannot-open and I/O failures outrank bad data.
   ProblemKind worst() const;
 
  private:
   std::vector<Problem> list_;
+  std::size_t dropped_ = 0;
+  ProblemKind worst_dropped_ = ProblemKind::BadInput;
 };
 
 }  // namespace orchid

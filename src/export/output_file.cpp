@@ -36,7 +36,7 @@ bool OutputSet::stage(const std::string& path, const std::string& bytes, Problem
   const mode_t mask = ::umask(0);
   ::umask(mask);
   ::fchmod(fd, 0666 & ~mask);
-  staged_.push_back({temp, path});
+  staged_.push_back({temp, path, {}});
   std::size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
@@ -56,14 +56,33 @@ bool OutputSet::stage(const std::string& path, const std::string& bytes, Problem
 }
 
 bool OutputSet::commit(Problems& problems) {
-  for (std::size_t i = 0; i < staged_.size(); ++i) {
-    if (::rename(staged_[i].temp.c_str(), staged_[i].target.c_str()) != 0) {
-      problems.add({ProblemKind::Io, staged_[i].target, 0, 0, "", std::string("cannot rename into place: ") + std::strerror(errno)});
-      staged_.erase(staged_.begin(), staged_.begin() + static_cast<std::ptrdiff_t>(i));
-      discard();
-      return false;
-    }
+  // Keep the files about to be replaced, so that a failure part way can undo.
+  for (Staged& s : staged_) {
+    const std::string backup = s.temp + ".old";
+    if (::link(s.target.c_str(), backup.c_str()) == 0) s.backup = backup;
   }
+  auto drop_backups = [this] {
+    for (const Staged& s : staged_)
+      if (!s.backup.empty()) ::unlink(s.backup.c_str());
+  };
+  for (std::size_t i = 0; i < staged_.size(); ++i) {
+    if (::rename(staged_[i].temp.c_str(), staged_[i].target.c_str()) == 0) continue;
+    problems.add({ProblemKind::Io, staged_[i].target, 0, 0, "",
+                  std::string("cannot rename into place: ") + std::strerror(errno)});
+    for (std::size_t j = 0; j < i; ++j) {  // undo the ones already renamed
+      if (staged_[j].backup.empty()) {
+        ::unlink(staged_[j].target.c_str());  // it did not exist before
+      } else {
+        ::rename(staged_[j].backup.c_str(), staged_[j].target.c_str());
+        staged_[j].backup.clear();
+      }
+    }
+    drop_backups();
+    staged_.erase(staged_.begin(), staged_.begin() + static_cast<std::ptrdiff_t>(i));
+    discard();
+    return false;
+  }
+  drop_backups();
   staged_.clear();
   return true;
 }

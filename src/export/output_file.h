@@ -20,7 +20,9 @@ class OutputSet {
   // Writes `bytes` to a temporary beside `path`. On failure adds a CannotCreate (the
   // folder is missing or not writable) or Io problem and returns false.
   bool stage(const std::string& path, const std::string& bytes, Problems& problems);
-  // Renames every staged file into place; false (with a problem) if one rename fails.
+  // Renames every staged file into place. Files it replaces are first hard-linked
+  // aside, so that if a rename fails part way the ones already replaced are put back:
+  // false (with a problem), and every target as it was.
   bool commit(Problems& problems);
   // Removes every staged temporary.
   void discard();
@@ -28,6 +30,7 @@ class OutputSet {
  private:
   struct Staged {
     std::string temp, target;
+    std::string backup;  // a hard link to the file `target` named before commit, if any
   };
   std::vector<Staged> staged_;
 };

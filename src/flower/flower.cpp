@@ -2,6 +2,7 @@
 // snap it to the head.
 #include "flower/flower.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <variant>
@@ -17,7 +18,14 @@ namespace {
 
 std::string number_text(double x) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
+// A count in full while it fits, as "20000000" reads better than "2e+07".
+std::string count_text(double n) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, n < 1e15 ? "%.0f" : "%.3g", n);
   return buf;
 }
 
@@ -56,23 +64,36 @@ std::optional<Part> build_part(const Document& doc, const Component& c, Problems
     return std::nullopt;
   };
   const std::vector<Vec2>& input = c.outline.points;
-  const double spacing = c.detail ? *c.detail : default_spacing(input);
-  if (!(spacing > 0) || !std::isfinite(spacing)) {
-    if (input.size() < 3) return fail(c.outline.offset, "an outline needs at least 3 distinct points");
-    return fail(c.outline.offset, "the outline has no length");
-  }
-  const double outline_points = perimeter(input) / spacing;
+  if (input.size() < 3) return fail(c.outline.offset, "an outline needs at least 3 distinct points");
+
+  // glTF stores float32 positions: a part must be large enough, against its distance
+  // from the origin, to keep a thousand distinct steps across it.
+  const double mpu = metres_per_unit(doc.units);
+  Box2 box;
+  for (Vec2 p : input) box.add(p);
+  const double size = length(box.size()) * mpu;
+  const double reach = (std::max({std::fabs(box.lo.x), std::fabs(box.lo.y), std::fabs(box.hi.x), std::fabs(box.hi.y)}) +
+                        std::max(std::fabs(doc.head.x), std::fabs(doc.head.y))) * mpu;
+  if (size > 0 && size < 1e-6)  // size 0 (all points equal) is reported below as too few points
+    return fail(c.outline.offset, "the outline is smaller than a micrometre (" + number_text(size) + " m across)");
+  if (size < 1e-4 * reach)
+    return fail(c.outline.offset, "the outline is " + number_text(size) + " m across but " + number_text(reach) +
+                                      " m from the origin: too small to keep its shape in glTF's float positions");
+
+  double wanted = c.detail ? *c.detail : default_spacing(input);
+  if (!(wanted > 0)) wanted = 1;  // no length: prepare_outline says why
+  const std::size_t detail_at = c.detail ? c.detail_offset : c.outline.offset;
+  const double spacing = effective_spacing(input, wanted);
+  const double outline_points = perimeter(input) / spacing;  // 0 / 0 only for a single point, refused below
   if (outline_points > limits.max_outline_points)
-    return fail(c.outline.offset, "a detail of " + number_text(spacing) + " would put " +
-                                      std::to_string(static_cast<long long>(outline_points)) +
-                                      " points on the outline, more than the limit of " +
-                                      std::to_string(static_cast<long long>(limits.max_outline_points)));
+    return fail(detail_at, "a detail of " + number_text(spacing) + " would put " + count_text(outline_points) +
+                               " points on the outline, more than the limit of " +
+                               count_text(limits.max_outline_points));
   const double surface_points = estimate_lattice_points(signed_area(input), spacing);
   if (surface_points > limits.max_surface_points)
-    return fail(c.outline.offset, "a detail of " + number_text(spacing) + " would put about " +
-                                      std::to_string(static_cast<long long>(surface_points)) +
-                                      " points inside the outline, more than the limit of " +
-                                      std::to_string(static_cast<long long>(limits.max_surface_points)));
+    return fail(detail_at, "a detail of " + number_text(spacing) + " would put about " + count_text(surface_points) +
+                               " points inside the outline, more than the limit of " +
+                               count_text(limits.max_surface_points));
 
   auto prepared = prepare_outline(input, spacing);
   if (auto* problem = std::get_if<OutlineProblem>(&prepared)) {
@@ -88,7 +109,7 @@ std::optional<Part> build_part(const Document& doc, const Component& c, Problems
   part.layer = c.layer;
   part.material = c.material;
   if (!c.material.color_given) part.material.color = default_color(c.kind);
-  part.flat = build_cutout_surface(outline.ring, spacing);
+  part.flat = build_cutout_surface(outline.ring, outline.spacing);
   part.mesh = lay_flat(part.flat, c.layer * kLayerGapMetres / metres_per_unit(doc.units));
   if (c.snap) {
     const Vec2 t = snap_translation(outline.ring, doc.head);

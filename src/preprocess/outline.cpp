@@ -30,9 +30,18 @@ std::vector<Vec2> pick(const std::vector<Vec2>& ring, const std::vector<std::siz
 
 }  // namespace
 
-double default_spacing(const std::vector<Vec2>& input) { return perimeter(input) / 96.0; }
+double default_spacing(const std::vector<Vec2>& input) {
+  const double by_perimeter = perimeter(input) / 96.0;
+  const double by_area = std::sqrt(std::fabs(signed_area(input))) / 12.0;
+  return by_area > 0 ? std::min(by_perimeter, by_area) : by_perimeter;
+}
 
-std::variant<PreparedOutline, OutlineProblem> prepare_outline(const std::vector<Vec2>& input, double spacing) {
+double effective_spacing(const std::vector<Vec2>& input, double requested) {
+  return std::min(requested, perimeter(input) / 32.0);
+}
+
+std::variant<PreparedOutline, OutlineProblem> prepare_outline(const std::vector<Vec2>& input, double requested) {
+  const double spacing = effective_spacing(input, requested);
   std::vector<Vec2> ring = input;
   const std::vector<std::size_t> original = remove_repeated_points(ring);
   if (ring.size() < 3) {
@@ -77,19 +86,18 @@ std::variant<PreparedOutline, OutlineProblem> prepare_outline(const std::vector<
     std::reverse(ring.begin(), ring.end());
     out.reversed = true;
   }
-  // Simplification can pull a narrow neck shut; halve the tolerance until it does not.
+  // The tolerance removes jitter finer than the spacing but never more than a small
+  // fraction of the shape's size, so a coarse spacing does not shave off area.
+  // Simplification can also pull a narrow neck shut; halve the tolerance until it does not.
   std::vector<Vec2> simplified;
-  for (double tolerance = spacing / 10;; tolerance /= 2) {
+  for (double tolerance = std::min(spacing / 10, std::sqrt(std::fabs(area)) / 200);; tolerance /= 2) {
     simplified = pick(ring, douglas_peucker_ring(ring, tolerance));
     if (tolerance < spacing * 1e-6) simplified = ring;
     if (simplified.size() >= 3 && ring_is_simple(simplified)) break;
   }
   // Resampling cuts the gentle turns between corners by a chord; in a neck narrower
   // than that it could close the neck, so refine until the ring stays simple.
-  // A spacing as long as the outline itself would resample it to a line: keep at least
-  // sixteen points around it, whatever `detail` says.
-  const double longest = perimeter(simplified) / 16;
-  for (double step = std::min(spacing, longest); step > std::min(spacing, longest) / 64; step /= 2) {
+  for (double step = spacing; step > spacing / 64; step /= 2) {
     out.ring = resample_ring(simplified, step);
     if (out.ring.size() >= 3 && signed_area(out.ring) > 0 && ring_is_simple(out.ring)) return out;
   }

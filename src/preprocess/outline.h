@@ -12,9 +12,9 @@
 namespace orchid {
 
 struct PreparedOutline {
-  std::vector<Vec2> ring;  // counter-clockwise, simple, spacing apart
+  std::vector<Vec2> ring;  // counter-clockwise, simple, about `spacing` apart
   bool reversed = false;   // the input was clockwise
-  double spacing = 0;
+  double spacing = 0;      // effective_spacing of the request
 };
 
 // Why an outline cannot be a sheet of paper. Points are indices into the input.
@@ -28,14 +28,18 @@ struct OutlineProblem {
 
 // Removes repeated points, refuses fewer than three distinct points, a zero area or a
 // self-crossing, orients the ring counter-clockwise, simplifies it with
-// Douglas-Peucker (tolerance spacing / 10, halved while the simplification would make
-// the ring cross itself) and resamples it to equal spacing (corners kept), at most a
-// sixteenth of the perimeter apart so that a coarse spacing cannot flatten the ring.
-// `spacing` must be positive and finite.
+// Douglas-Peucker (tolerance spacing / 10 or sqrt(area) / 200 if that is smaller,
+// halved while the simplification would make the ring cross itself) and resamples it to equal spacing (corners kept), using
+// effective_spacing(input, spacing). `spacing` must be positive and finite.
 std::variant<PreparedOutline, OutlineProblem> prepare_outline(const std::vector<Vec2>& input, double spacing);
 
-// A default spacing for an outline: its perimeter over 96, as the analysis example of
-// DESIGN.md shows a 96-point outline.
+// A default spacing for an outline: its perimeter over 96 (the analysis example of
+// DESIGN.md shows a 96-point outline), or a twelfth of the square root of its area if
+// that is finer, so that a jagged outline with a long perimeter keeps its shape.
 double default_spacing(const std::vector<Vec2>& input);
+
+// The spacing actually used for a requested one: at most a 32nd of the perimeter,
+// so that a detail as coarse as the outline itself cannot flatten it.
+double effective_spacing(const std::vector<Vec2>& input, double requested);
 
 }  // namespace orchid

@@ -66,6 +66,41 @@ TEST(JsonTree, CountsColumnsInCharactersNotBytes) {
   EXPECT_EQ(problems.list()[0].column, 7u);
 }
 
+TEST(JsonTree, DoesNotCountAByteOrderMarkAsAColumn) {
+  Problems problems;
+  EXPECT_FALSE(parse("\xEF\xBB\xBF{\"a\": x}", problems));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems.list()[0].column, 7u);
+}
+
+TEST(JsonTree, RefusesMoreValuesThanItsLimit) {
+  Problems problems;
+  JsonLimits limits;
+  limits.max_values = 10;
+  EXPECT_FALSE(parse_json(SourceFile("t.json", "[1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]"), problems, limits));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems.list()[0].message.find("more than 10 values"), std::string::npos);
+}
+
+TEST(JsonTree, FindsADuplicateAmongManyKeys) {
+  std::string text = "{";
+  for (int i = 0; i < 20000; ++i) text += "\"k" + std::to_string(i) + "\": 0, ";
+  text += "\"k123\": 1}";
+  Problems problems;
+  EXPECT_FALSE(parse(text, problems));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems.list()[0].message.find("duplicate key \"k123\""), std::string::npos);
+}
+
+TEST(Problems, KeepsTheFirstHundredAndCountsTheRest) {
+  Problems problems;
+  const SourceFile source("t.json", "x");
+  for (int i = 0; i < 150; ++i) problems.at(source, 0, "", "bad");
+  EXPECT_EQ(problems.size(), 150u);
+  EXPECT_EQ(problems.list().size(), Problems::kMaxKept);
+  EXPECT_EQ(problems.dropped(), 50u);
+}
+
 TEST(JsonTree, RefusesTrailingGarbageAndEmptyInput) {
   Problems p1, p2;
   EXPECT_FALSE(parse("{} x", p1));

@@ -115,6 +115,22 @@ TEST(ReadDocument, RefusesAWrongFormatUnitsAndLayer) {
             std::string::npos);
 }
 
+TEST(ReadDocument, AcceptsAWholeNumberWrittenWithAFraction) {
+  Problems problems;
+  auto doc = read(R"({"format": "orchid/1", "components": [{"id": "m", "kind": "cutout", "layer": 2.0,
+                      "outline": [[0,0],[1,0],[0,1]]}]})", problems);
+  ASSERT_TRUE(doc);
+  EXPECT_EQ(doc->components[0].layer, 2);
+}
+
+TEST(ReadDocument, RefusesACoordinateFartherThanAKilometreInItsUnits) {
+  const Problem p = only_problem(R"({"format": "orchid/1", "units": "cm", "components": [
+      {"id": "far", "kind": "cutout", "outline": [[0,0],[1e6,0],[0,1]]}]})");
+  EXPECT_EQ(p.component, "far");
+  EXPECT_EQ(p.line, 2u);
+  EXPECT_NE(p.message.find("at most 100000 cm"), std::string::npos) << p.message;
+}
+
 TEST(ReadDocument, ReportsEveryProblemNotJustTheFirst) {
   Problems problems;
   EXPECT_FALSE(read(R"({"format": "orchid/1", "colour": 1, "components": [

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <dirent.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -68,6 +69,19 @@ TEST_F(OutputSetTest, RefusesToReplaceAFolder) {
   OutputSet files;
   EXPECT_FALSE(files.stage(dir_, "x", problems));
   EXPECT_EQ(problems.worst(), ProblemKind::CannotCreate);
+}
+
+TEST_F(OutputSetTest, PutsBackWhatItReplacedWhenALaterRenameFails) {
+  std::ofstream(dir_ + "/a.gltf") << "old";
+  Problems problems;
+  OutputSet files;
+  ASSERT_TRUE(files.stage(dir_ + "/a.gltf", "new", problems));
+  ASSERT_TRUE(files.stage(dir_ + "/b.gltf", "new", problems));
+  ASSERT_EQ(mkdir((dir_ + "/b.gltf").c_str(), 0755), 0);  // b's rename will now fail
+  EXPECT_FALSE(files.commit(problems));
+  EXPECT_EQ(problems.worst(), ProblemKind::Io);
+  EXPECT_EQ(read(dir_ + "/a.gltf"), "old");
+  EXPECT_EQ(entries(), 2);  // a.gltf and the folder b.gltf: no temporaries, no backups
 }
 
 }  // namespace

@@ -78,6 +78,20 @@ TEST(BuildFlower, RefusesADetailThatWouldMakeAnAbsurdMesh) {
   EXPECT_NE(problems.list()[0].message.find("more than the limit"), std::string::npos);
 }
 
+TEST(BuildFlower, RefusesAnOutlineTooSmallForGltfFloats) {
+  Problems tiny, far;
+  EXPECT_FALSE(build(R"({"format": "orchid/1", "components": [
+    {"id": "dust", "kind": "cutout", "outline": [[0, 0], [1e-6, 0], [0, 1e-6]]}]})",
+                     tiny));
+  ASSERT_EQ(tiny.size(), 1u);
+  EXPECT_NE(tiny.list()[0].message.find("smaller than a micrometre"), std::string::npos);
+  EXPECT_FALSE(build(R"({"format": "orchid/1", "head": [900000, 0], "components": [
+    {"id": "speck", "kind": "cutout", "outline": [[0, 0], [0.01, 0], [0, 0.01]]}]})",
+                     far));
+  ASSERT_EQ(far.size(), 1u);
+  EXPECT_NE(far.list()[0].message.find("too small to keep its shape"), std::string::npos);
+}
+
 TEST(BuildFlower, RefusesAZeroAreaOutline) {
   Problems problems;
   EXPECT_FALSE(build(R"({"format": "orchid/1", "components": [

@@ -78,7 +78,34 @@ TEST(PrepareOutline, KeepsAShapeSmallerThanItsSpacing) {
   const auto& ring = std::get<PreparedOutline>(r).ring;
   EXPECT_GE(ring.size(), 16u);
   EXPECT_TRUE(ring_is_simple(ring));
-  EXPECT_GT(signed_area(ring), 0);
+  EXPECT_NEAR(signed_area(ring), signed_area(sliver), 0.02 * signed_area(sliver));
+}
+
+TEST(PrepareOutline, KeepsTheAreaOfACircleWhateverTheDetail) {
+  const auto circle = test::circle(100, 10);
+  for (double detail : {0.5, 5.0, 50.0, 2e7}) {
+    auto r = prepare_outline(circle, detail);
+    ASSERT_TRUE(std::holds_alternative<PreparedOutline>(r));
+    EXPECT_NEAR(signed_area(std::get<PreparedOutline>(r).ring), signed_area(circle), 0.03 * signed_area(circle))
+        << "detail " << detail;
+  }
+}
+
+TEST(DefaultSpacing, KeepsAJaggedOutlineInShape) {
+  // A comb: a long perimeter around a small area.
+  std::vector<Vec2> comb{{0, 0}};
+  for (int i = 0; i < 200; ++i) {
+    comb.push_back({i + 0.25, 10});
+    comb.push_back({i + 0.5, 10});
+    comb.push_back({i + 0.75, 1});
+    comb.push_back({i + 1.0, 1});
+  }
+  comb.push_back({200, 0});
+  const double spacing = default_spacing(comb);
+  auto r = prepare_outline(comb, spacing);
+  ASSERT_TRUE(std::holds_alternative<PreparedOutline>(r));
+  const double area = std::fabs(signed_area(comb));  // the comb is drawn clockwise
+  EXPECT_NEAR(signed_area(std::get<PreparedOutline>(r).ring), area, 0.05 * area);
 }
 
 }  // namespace
