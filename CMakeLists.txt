@@ -55,11 +55,18 @@ add_library(orchid STATIC
   src/cutout/cutout_surface.cpp
   src/sculpt/snap.cpp
   src/flower/flower.cpp
-  src/export/gltf_writer.cpp   # the only tinygltf translation unit
+  src/export/gltf_writer.cpp   # tinygltf's header: here and in gltf_reader.cpp only
+  src/export/gltf_reader.cpp
+  src/export/pov_writer.cpp
   src/export/output_file.cpp
+  src/render/camera.cpp
+  src/render/png_chunks.cpp
+  src/render/povray.cpp
+  src/compare/mesh_compare.cpp
+  src/imaging/imaging.cpp      # loads orchidc-imaging.so on demand: no OpenImageIO here
 )
 target_include_directories(orchid PUBLIC src ${ORCHID_GENERATED})
-target_link_libraries(orchid PRIVATE CGAL::CGAL TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+target_link_libraries(orchid PRIVATE CGAL::CGAL TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # CGAL asks for -frounding-math with GCC; it only matters to the CGAL unit.
 set_source_files_properties(src/cutout/triangulate.cpp PROPERTIES COMPILE_OPTIONS "-frounding-math")
 
@@ -68,9 +75,25 @@ add_executable(orchidc
   cli/report.cpp
   cli/build.cpp
   cli/check.cpp
+  cli/render.cpp
+  cli/compare.cpp
   cli/schema.cpp
 )
 target_link_libraries(orchidc PRIVATE orchid CLI11::CLI11)
+
+# The image module: the only code that links OpenImageIO, dlopen'ed by orchidc when an
+# image is first touched, so that a build to .glb or .pov never pays OpenImageIO's start-up.
+# Debian's OpenImageIOConfig.cmake names /usr/include/opencv4, which only exists with
+# OpenCV's headers installed; the library itself is all this module needs.
+find_path(OIIO_INCLUDE_DIR OpenImageIO/imagebuf.h REQUIRED)
+find_library(OIIO_LIBRARY OpenImageIO REQUIRED)
+find_library(OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
+add_library(orchidc-imaging MODULE src/imaging/oiio_module.cpp)
+set_target_properties(orchidc-imaging PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_include_directories(orchidc-imaging PRIVATE src ${OIIO_INCLUDE_DIR})
+target_link_libraries(orchidc-imaging PRIVATE ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY})
+add_dependencies(orchidc orchidc-imaging)
 
 if(ORCHID_TESTS)
   enable_testing()

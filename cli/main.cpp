@@ -15,11 +15,14 @@ int main(int argc, char** argv) {
       "orchidc builds orchid flowers from sketched strokes, with no display.\n"
       "Write the parts of a flower as strokes in an orchid document (JSON, format \"orchid/1\";\n"
       "`orchidc schema` prints its JSON Schema), then build it:\n\n"
-      "  orchidc build samples/cutouts/mitten.json -o mitten.glb\n"
+      "  orchidc build samples/cutouts/mitten.json -o mitten.glb -o mitten.png\n"
+      "  orchidc render samples/cutout-flower.json -o flower.png --view front\n"
+      "  orchidc compare expected.png actual.png\n"
       "  orchidc check samples/cutouts/mitten.json\n\n"
-      "Exit codes: 0 success, 64 bad command line, 65 bad input data (each problem printed as\n"
-      "FILE:LINE:COL: error: ...), 66 input cannot be opened, 70 internal error, 73 output cannot\n"
-      "be created, 74 I/O error.",
+      "Exit codes: 0 success, 1 compare found a difference, 64 bad command line, 65 bad input\n"
+      "data (each problem printed as FILE:LINE:COL: error: ...), 66 input cannot be opened,\n"
+      "69 POV-Ray (or the image module) missing, 70 internal error, 73 output cannot be\n"
+      "created, 74 I/O error.",
       "orchidc"};
   app.set_version_flag("--version", std::string("orchidc ") + orchid::kOrchidVersion);
   app.require_subcommand(1);
@@ -28,6 +31,8 @@ int main(int argc, char** argv) {
   int exit_code = kOk;
   add_build(app, exit_code);
   add_check(app, exit_code);
+  add_render(app, exit_code);
+  add_compare(app, exit_code);
   add_schema(app, exit_code);
 
   // CLI11 would say only "A subcommand is required" for a misspelt one.
@@ -39,7 +44,7 @@ int main(int argc, char** argv) {
     }
   };
   if (argc > 1 && argv[1][0] != '-' && !is_command(argv[1])) {
-    std::fprintf(stderr, "orchidc: error: unknown command '%s' (the commands are build, check and schema; "
+    std::fprintf(stderr, "orchidc: error: unknown command '%s' (the commands are build, check, render, compare and schema; "
                          "see orchidc --help)\n", argv[1]);
     return kUsage;
   }

@@ -20,6 +20,8 @@ int report(const Problems& problems) {
     case ProblemKind::CannotOpen: return kNoInput;
     case ProblemKind::CannotCreate: return kCannotCreate;
     case ProblemKind::Io: return kIoError;
+    case ProblemKind::MissingTool: return kUnavailable;
+    case ProblemKind::ToolFailed: return kInternal;
   }
   return kInternal;
 }

@@ -18,7 +18,11 @@ add_executable(orchid_tests
   sculpt/snap_test.cpp
   flower/flower_test.cpp
   export/gltf_writer_test.cpp
+  export/pov_writer_test.cpp
   export/output_file_test.cpp
+  render/camera_test.cpp
+  render/png_chunks_test.cpp
+  compare/mesh_compare_test.cpp
 )
 target_link_libraries(orchid_tests PRIVATE orchid_test_support nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(orchid_tests DISCOVERY_TIMEOUT 60)
@@ -30,16 +34,21 @@ add_test(NAME golden COMMAND ${CMAKE_SOURCE_DIR}/tests/golden_test.sh ${ORCHIDC}
 add_test(NAME gltf_validator COMMAND ${CMAKE_SOURCE_DIR}/tests/validator_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME schema_accepts_samples COMMAND ${CMAKE_SOURCE_DIR}/tests/schema_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME assimp_imports COMMAND ${CMAKE_SOURCE_DIR}/tests/assimp_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
+add_test(NAME render COMMAND ${CMAKE_SOURCE_DIR}/tests/render_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
+add_test(NAME compare COMMAND ${CMAKE_SOURCE_DIR}/tests/compare_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 
-# Every reader has a fuzz target; here its corpus (samples and known-bad inputs) is
-# replayed on every test run, and scripts/fuzz runs it under libFuzzer.
-add_executable(fuzz_document_replay fuzz/fuzz_document.cpp fuzz/replay_main.cpp)
-target_link_libraries(fuzz_document_replay PRIVATE orchid)
-add_test(NAME fuzz_document_corpus COMMAND fuzz_document_replay ${CMAKE_SOURCE_DIR}/samples ${CMAKE_SOURCE_DIR}/tests/data/bad
-         ${CMAKE_SOURCE_DIR}/tests/data/fuzz)
-if(ORCHID_FUZZ)
-  add_executable(fuzz_document fuzz/fuzz_document.cpp)
-  target_compile_options(fuzz_document PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(fuzz_document PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_document PRIVATE orchid)
-endif()
+# Every reader has a fuzz target; here its corpus (samples, known-bad inputs, past
+# crashes, goldens) is replayed on every test run, and scripts/fuzz runs it under libFuzzer.
+foreach(target fuzz_document fuzz_gltf)
+  add_executable(${target}_replay fuzz/${target}.cpp fuzz/replay_main.cpp)
+  target_link_libraries(${target}_replay PRIVATE orchid)
+  if(ORCHID_FUZZ)
+    add_executable(${target} fuzz/${target}.cpp)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${target} PRIVATE orchid)
+  endif()
+endforeach()
+add_test(NAME fuzz_document_corpus COMMAND fuzz_document_replay ${CMAKE_SOURCE_DIR}/samples
+         ${CMAKE_SOURCE_DIR}/tests/data/bad ${CMAKE_SOURCE_DIR}/tests/data/fuzz)
+add_test(NAME fuzz_gltf_corpus COMMAND fuzz_gltf_replay ${CMAKE_SOURCE_DIR}/golden)

@@ -3,18 +3,7 @@
 # teaches, outputs written whole or not at all, and the same bytes on every run.
 set -uo pipefail
 orchidc=$1 root=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0 fail=0
-ok() { pass=$((pass + 1)); echo "ok   $1"; }
-bad() { fail=$((fail + 1)); echo "FAIL $1"; }
-expect_exit() {  # NAME CODE COMMAND...
-  local name=$1 want=$2
-  shift 2
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  local got=$?
-  if [ "$got" -eq "$want" ]; then ok "$name (exit $got)"; else bad "$name: exit $got, wanted $want"; cat "$tmp/err"; fi
-}
+. "$root/tests/lib.sh"
 sample=$root/samples/cutouts/mitten.json
 bad_doc=$root/tests/data/bad/self-crossing.json
 
@@ -74,5 +63,4 @@ perm=$(stat -c %a "$tmp/a.glb")
 expect_exit "schema succeeds" 0 "$orchidc" schema
 python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); assert "orchid/1" in json.dumps(s)' "$tmp/out" && ok "schema is JSON about orchid/1" || bad "schema is not JSON"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -63,7 +63,20 @@ FlatMesh collect(Cdt& cdt, const std::vector<Vec2>& ring, const std::vector<Vec2
     std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
     mesh.triangles.push_back(t);
   }
-  std::sort(mesh.triangles.begin(), mesh.triangles.end());
+  // Sorted, for an order that does not depend on CGAL's internals. Indices below 2^21
+  // pack into one 64-bit key, which sorts several times faster than the arrays.
+  if (mesh.vertices.size() < (1u << 21)) {
+    std::vector<std::uint64_t> keys;
+    keys.reserve(mesh.triangles.size());
+    for (const Triangle& t : mesh.triangles)
+      keys.push_back(std::uint64_t{t[0]} << 42 | std::uint64_t{t[1]} << 21 | std::uint64_t{t[2]});
+    std::sort(keys.begin(), keys.end());
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      mesh.triangles[i] = {static_cast<std::uint32_t>(keys[i] >> 42), static_cast<std::uint32_t>(keys[i] >> 21 & 0x1FFFFF),
+                           static_cast<std::uint32_t>(keys[i] & 0x1FFFFF)};
+  } else {
+    std::sort(mesh.triangles.begin(), mesh.triangles.end());
+  }
   return mesh;
 }
 

@@ -1,6 +1,7 @@
 #include "document/source.h"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace orchid {
 
@@ -34,6 +35,12 @@ std::string format_problem(const Problem& p) {
   return out;
 }
 
+std::string message_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
 void Problems::add(Problem p) {
   if (full()) {
     ++dropped_;
@@ -55,6 +62,8 @@ void Problems::at(const SourceFile& source, std::size_t offset, std::string comp
 ProblemKind Problems::worst() const {
   auto rank = [](ProblemKind k) {
     switch (k) {
+      case ProblemKind::ToolFailed: return 5;
+      case ProblemKind::MissingTool: return 4;
       case ProblemKind::CannotOpen: return 3;
       case ProblemKind::Io: return 2;
       case ProblemKind::CannotCreate: return 1;

@@ -31,6 +31,8 @@ enum class ProblemKind {
   CannotOpen,    // an input cannot be opened (66)
   CannotCreate,  // an output cannot be created (73)
   Io,            // reading or writing failed part way (74)
+  MissingTool,   // a program orchidc runs is not installed (69)
+  ToolFailed,    // a program orchidc runs failed on orchidc's own input: a bug (70)
 };
 
 struct Problem {
@@ -43,6 +45,9 @@ struct Problem {
 
 // "FILE:LINE:COL: error: component 'ID': MESSAGE", leaving out what is unknown.
 std::string format_problem(const Problem& p);
+
+// A number for a message: three significant digits ("1e-05", "0.25", "2e+06").
+std::string message_number(double x);
 
 // Collects problems; the library never prints. Past `kMaxKept` problems are only
 // counted, so that a file of a million mistakes neither floods the terminal nor costs

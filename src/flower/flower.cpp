@@ -16,11 +16,6 @@
 namespace orchid {
 namespace {
 
-std::string number_text(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", x);
-  return buf;
-}
 
 // A count in full while it fits, as "20000000" reads better than "2e+07".
 std::string count_text(double n) {
@@ -75,9 +70,9 @@ std::optional<Part> build_part(const Document& doc, const Component& c, Problems
   const double reach = (std::max({std::fabs(box.lo.x), std::fabs(box.lo.y), std::fabs(box.hi.x), std::fabs(box.hi.y)}) +
                         std::max(std::fabs(doc.head.x), std::fabs(doc.head.y))) * mpu;
   if (size > 0 && size < 1e-6)  // size 0 (all points equal) is reported below as too few points
-    return fail(c.outline.offset, "the outline is smaller than a micrometre (" + number_text(size) + " m across)");
+    return fail(c.outline.offset, "the outline is smaller than a micrometre (" + message_number(size) + " m across)");
   if (size < 1e-4 * reach)
-    return fail(c.outline.offset, "the outline is " + number_text(size) + " m across but " + number_text(reach) +
+    return fail(c.outline.offset, "the outline is " + message_number(size) + " m across but " + message_number(reach) +
                                       " m from the origin: too small to keep its shape in glTF's float positions");
 
   double wanted = c.detail ? *c.detail : default_spacing(input);
@@ -86,12 +81,12 @@ std::optional<Part> build_part(const Document& doc, const Component& c, Problems
   const double spacing = effective_spacing(input, wanted);
   const double outline_points = perimeter(input) / spacing;  // 0 / 0 only for a single point, refused below
   if (outline_points > limits.max_outline_points)
-    return fail(detail_at, "a detail of " + number_text(spacing) + " would put " + count_text(outline_points) +
+    return fail(detail_at, "a detail of " + message_number(spacing) + " would put " + count_text(outline_points) +
                                " points on the outline, more than the limit of " +
                                count_text(limits.max_outline_points));
   const double surface_points = estimate_lattice_points(signed_area(input), spacing);
   if (surface_points > limits.max_surface_points)
-    return fail(detail_at, "a detail of " + number_text(spacing) + " would put about " + count_text(surface_points) +
+    return fail(detail_at, "a detail of " + message_number(spacing) + " would put about " + count_text(surface_points) +
                                " points inside the outline, more than the limit of " +
                                count_text(limits.max_surface_points));
 

@@ -17,7 +17,7 @@ namespace {
 
 std::string format_point(Vec2 p) {
   char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.6g, %.6g)", p.x, p.y);
+  std::snprintf(buf, sizeof buf, "(%.6g, %.6g)", p.x, p.y);  // six digits: a place on the canvas, not a size
   return buf;
 }
 

@@ -2,5 +2,9 @@ find_package(benchmark REQUIRED)
 add_executable(orchid_bench
   preprocess_bench.cpp
   triangulate_bench.cpp
+  pov_bench.cpp
 )
 target_link_libraries(orchid_bench PRIVATE orchid benchmark::benchmark_main)
+
+add_executable(pov_scene pov_scene.cpp)
+target_link_libraries(pov_scene PRIVATE orchid)

@@ -6,6 +6,9 @@ Cases:
   golden/cutouts/<stem>-expected.gltf   orchidc build samples/cutouts/<stem>.json -o X.gltf
   golden/errors/<stem>-expected.txt     orchidc check tests/data/bad/<stem>.json: the exit
                                         code and every line it prints, exactly
+  golden/renders/<stem>-expected.png    orchidc render SAMPLE --size 320x240 (three-quarter,
+                                        final), compared by `orchidc compare` with its default
+                                        thresholds: at most 0.2% of pixels off by more than 0.1
 
 Comparison: byte for byte first. glTF files that differ are then compared as data:
 the JSON (buffers aside) must be equal, index accessors exactly, float accessors within
@@ -96,6 +99,9 @@ def main():
         for folder, case in (("samples", "samples"), ("samples/cutouts", "cutouts")):
             for stem in sorted(f[:-5] for f in os.listdir(os.path.join(root, folder)) if f.endswith(".json")):
                 cases.append(("gltf", stem, f"{folder}/{stem}.json", f"golden/{case}/{stem}-expected.gltf"))
+        for folder in ("samples", "samples/cutouts"):
+            for stem in sorted(f[:-5] for f in os.listdir(os.path.join(root, folder)) if f.endswith(".json")):
+                cases.append(("render", stem, f"{folder}/{stem}.json", f"golden/renders/{stem}-expected.png"))
         for stem in sorted(f[:-5] for f in os.listdir(os.path.join(root, "tests/data/bad")) if f.endswith(".json")):
             cases.append(("error", stem, f"tests/data/bad/{stem}.json", f"golden/errors/{stem}-expected.txt"))
         for kind, stem, source, golden in cases:
@@ -105,6 +111,14 @@ def main():
                 code, log = run([orchidc, "build", source, "-o", out])
                 if code != 0:
                     print(f"FAIL {golden}: orchidc exited {code}\n{log.decode()}")
+                    failures += 1
+                    continue
+                actual = open(out, "rb").read()
+            elif kind == "render":
+                out = os.path.join(tmp, stem + ".png")
+                code, log = run([orchidc, "render", source, "-o", out, "--size", "320x240"])
+                if code != 0:
+                    print(f"FAIL {golden}: orchidc render exited {code}\n{log.decode()}")
                     failures += 1
                     continue
                 actual = open(out, "rb").read()
@@ -125,6 +139,18 @@ def main():
             expected = open(path, "rb").read()
             if kind == "gltf":
                 diffs = compare_gltf(expected, actual)
+            elif kind == "render":
+                diffs = []
+                if expected != actual:
+                    diff_png = os.path.join(tmp, stem + "-diff.png")
+                    code, log = run([orchidc, "compare", path, out, "--diff", diff_png])
+                    if code != 0:
+                        keep = os.path.join(os.path.dirname(orchidc), "golden-diffs")
+                        os.makedirs(keep, exist_ok=True)
+                        for f in (out, diff_png):
+                            if os.path.exists(f):
+                                os.replace(f, os.path.join(keep, os.path.basename(f)))
+                        diffs = [log.decode().strip(), f"actual and difference images kept in {keep}/"]
             else:
                 diffs = [] if expected == actual else [
                     "expected:\n" + expected.decode(errors="replace") + "got:\n" + actual.decode(errors="replace")]

@@ -1,0 +1,135 @@
+// orchidc compare A B: glTF against glTF (vertex order ignored, a tolerance), PNG against
+// PNG (through OpenImageIO, thresholds); exit 0 when equal, 1 when they differ.
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "commands.h"
+#include "compare/mesh_compare.h"
+#include "exit_codes.h"
+#include "export/output_file.h"
+#include "imaging/imaging.h"
+
+namespace orchid::cli {
+namespace {
+
+struct CompareArgs {
+  std::string a, b, diff;
+  double tolerance = 1e-6;  // metres
+  double threshold = 0.1;   // per channel, 0..1
+  double percent = 0.2;     // of the pixels
+};
+
+enum class Kind { Mesh, Image, Unknown };
+
+Kind kind_of(const std::string& path) {
+  auto ends = [&](const char* s) {
+    const std::size_t n = std::char_traits<char>::length(s);
+    return path.size() >= n && path.compare(path.size() - n, n, s) == 0;
+  };
+  if (ends(".gltf") || ends(".glb")) return Kind::Mesh;
+  if (ends(".png") || ends(".PNG")) return Kind::Image;
+  return Kind::Unknown;
+}
+
+int compare_mesh_files(const CompareArgs& args) {
+  Problems problems;
+  auto a = read_gltf_meshes(args.a, problems);
+  auto b = read_gltf_meshes(args.b, problems);
+  if (!a || !b) return report(problems);
+  const MeshComparison c = compare_meshes(*a, *b, args.tolerance);
+  if (c.equal()) {
+    std::printf("equal: %zu meshes, %zu vertices, %zu triangles; vertices within %.3g m (largest deviation %.3g m)\n",
+                c.meshes, c.vertices, c.triangles, args.tolerance, c.max_deviation);
+    return kOk;
+  }
+  std::printf("differ (%zu difference%s):", c.differences.size(), c.differences.size() == 1 ? "" : "s");
+  for (std::size_t i = 0; i < c.differences.size() && i < 8; ++i)
+    std::printf("%s mesh '%s': %s", i ? ";" : "", c.differences[i].mesh.c_str(), c.differences[i].what.c_str());
+  if (c.differences.size() > 8) std::printf("; and %zu more", c.differences.size() - 8);
+  std::printf("\n");
+  return kDiffer;
+}
+
+int compare_image_files(const CompareArgs& args) {
+  Problems problems;
+  // The difference image goes to a temporary beside its target, staged like any output.
+  std::string diff_temp;
+  if (!args.diff.empty()) {
+    const std::size_t slash = args.diff.find_last_of('/');
+    diff_temp = (slash == std::string::npos ? std::string(".") : args.diff.substr(0, slash)) + "/.orchidc-diff-" +
+                std::to_string(::getpid()) + ".png";
+  }
+  ImageComparison c;
+  const bool ok = compare_images(args.a, args.b, args.threshold, diff_temp, c, problems);
+  std::string diff_bytes;
+  if (!diff_temp.empty()) {
+    std::ifstream in(diff_temp, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    diff_bytes = s.str();
+    ::unlink(diff_temp.c_str());
+  }
+  if (!ok) return report(problems);
+  if (!c.same_size()) {
+    std::printf("differ: the images are %dx%d and %dx%d\n", c.width_a, c.height_a, c.width_b, c.height_b);
+    return kDiffer;
+  }
+  const double percent = c.pixels > 0 ? 100.0 * static_cast<double>(c.pixels_over) / static_cast<double>(c.pixels) : 0;
+  const bool equal = percent <= args.percent;
+  if (!args.diff.empty()) {
+    OutputSet files;
+    if (!files.stage(args.diff, diff_bytes, problems) || !files.commit(problems)) return report(problems);
+  }
+  std::printf("%s: %lld of %lld pixels (%.3f%%, allowed %.3g%%) differ by more than %.3g; mean error %.4f, "
+              "largest %.3f at (%d, %d)\n",
+              equal ? "equal" : "differ", c.pixels_over, c.pixels, percent, args.percent, args.threshold, c.mean_error,
+              c.max_error, c.max_x, c.max_y);
+  return equal ? kOk : kDiffer;
+}
+
+int run_compare(const CompareArgs& args) {
+  const Kind ka = kind_of(args.a), kb = kind_of(args.b);
+  if (ka == Kind::Unknown || ka != kb) {
+    std::fprintf(stderr, "orchidc compare: error: compare two glTF files (.gltf, .glb) or two PNG files, "
+                         "not '%s' and '%s'\n", args.a.c_str(), args.b.c_str());
+    return kUsage;
+  }
+  if (ka == Kind::Mesh && !args.diff.empty()) {
+    std::fprintf(stderr, "orchidc compare: error: --diff writes a difference image, for PNG files only\n");
+    return kUsage;
+  }
+  return ka == Kind::Mesh ? compare_mesh_files(args) : compare_image_files(args);
+}
+
+}  // namespace
+
+void add_compare(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<CompareArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "compare",
+      "Compare A with B and print one line that says how much they differ; exit 0 when they\n"
+      "are equal, 1 when they differ.\n"
+      "  glTF (.gltf, .glb): meshes matched by node name; the order of vertices and triangles is\n"
+      "    ignored; every vertex must have its match within --tolerance (metres).\n"
+      "  PNG: through OpenImageIO; equal when at most --percent of the pixels have a channel off\n"
+      "    by more than --threshold (0 to 1); --diff writes the difference, brightened 4x.\n\n"
+      "Examples:\n  orchidc compare golden/flower-expected.glb out/flower.glb\n"
+      "  orchidc compare expected.png actual.png --diff diff.png");
+  cmd->add_option("A", args->a, "the expected file")->required();
+  cmd->add_option("B", args->b, "the actual file")->required();
+  cmd->add_option("--tolerance", args->tolerance, "glTF: largest distance between matched vertices, metres")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threshold", args->threshold, "PNG: largest difference of a channel, 0 to 1")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--percent", args->percent, "PNG: share of pixels allowed over the threshold, percent")
+      ->capture_default_str()->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--diff", args->diff, "PNG: write the difference image here");
+  cmd->callback([args, &exit_code] { exit_code = run_compare(*args); });
+}
+
+}  // namespace orchid::cli

@@ -1,0 +1,115 @@
+#include "compare/mesh_compare.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <map>
+#include <unordered_map>
+
+namespace orchid {
+namespace {
+
+
+// A triangle with its smallest index first, so that rotations compare equal.
+Triangle canonical(Triangle t) {
+  std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  return t;
+}
+
+void compare_pair(const NamedMesh& a, const NamedMesh& b, double tolerance, MeshComparison& out) {
+  auto differ = [&](std::string what) { out.differences.push_back({a.name, std::move(what)}); };
+  if (a.positions.size() != b.positions.size()) {
+    differ(std::to_string(a.positions.size()) + " vertices against " + std::to_string(b.positions.size()));
+    return;
+  }
+  if (a.triangles.size() != b.triangles.size()) {
+    differ(std::to_string(a.triangles.size()) + " triangles against " + std::to_string(b.triangles.size()));
+    return;
+  }
+  // Hash B's vertices by cell; a match is within tolerance, so in one of 27 cells.
+  const double cell = std::max(tolerance, 1e-300);
+  auto key = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+    return static_cast<std::uint64_t>(x) * 73856093u ^ static_cast<std::uint64_t>(y) * 19349663u ^
+           static_cast<std::uint64_t>(z) * 83492791u;
+  };
+  auto cell_of = [&](double v) { return static_cast<std::int64_t>(std::floor(v / cell)); };
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
+  for (std::uint32_t i = 0; i < b.positions.size(); ++i) {
+    const Vec3 p = b.positions[i];
+    grid[key(cell_of(p.x), cell_of(p.y), cell_of(p.z))].push_back(i);
+  }
+  std::vector<std::uint32_t> match(a.positions.size(), UINT32_MAX);
+  std::vector<char> taken(b.positions.size(), 0);
+  std::size_t unmatched = 0;
+  double worst_unmatched = 0;
+  for (std::uint32_t i = 0; i < a.positions.size(); ++i) {
+    const Vec3 p = a.positions[i];
+    double best = INFINITY;
+    std::uint32_t best_j = UINT32_MAX;
+    const auto cx = cell_of(p.x), cy = cell_of(p.y), cz = cell_of(p.z);
+    for (auto x = cx - 1; x <= cx + 1; ++x)
+      for (auto y = cy - 1; y <= cy + 1; ++y)
+        for (auto z = cz - 1; z <= cz + 1; ++z) {
+          auto it = grid.find(key(x, y, z));
+          if (it == grid.end()) continue;
+          for (std::uint32_t j : it->second) {
+            const double d = length(b.positions[j] - p);
+            if (!taken[j] && d <= tolerance && d < best) best = d, best_j = j;
+          }
+        }
+    if (best_j == UINT32_MAX) {
+      // How far off is it? A bounded search keeps a large, very different mesh cheap.
+      if (unmatched++ < 1000) {
+        double nearest = INFINITY;
+        for (const Vec3& q : b.positions) nearest = std::min(nearest, length(q - p));
+        worst_unmatched = std::max(worst_unmatched, nearest);
+      }
+      continue;
+    }
+    match[i] = best_j;
+    taken[best_j] = 1;
+    out.max_deviation = std::max(out.max_deviation, best);
+  }
+  if (unmatched > 0) {
+    differ(std::to_string(unmatched) + " of " + std::to_string(a.positions.size()) + " vertices have no match within " +
+           message_number(tolerance) + " (the farthest is " + message_number(worst_unmatched) + " from any vertex of B)");
+    out.max_deviation = std::max(out.max_deviation, worst_unmatched);
+    return;
+  }
+  std::vector<Triangle> mapped, theirs;
+  mapped.reserve(a.triangles.size());
+  for (const Triangle& t : a.triangles) mapped.push_back(canonical({match[t[0]], match[t[1]], match[t[2]]}));
+  for (const Triangle& t : b.triangles) theirs.push_back(canonical(t));
+  std::sort(mapped.begin(), mapped.end());
+  std::sort(theirs.begin(), theirs.end());
+  std::vector<Triangle> missing;
+  std::set_difference(mapped.begin(), mapped.end(), theirs.begin(), theirs.end(), std::back_inserter(missing));
+  if (!missing.empty())
+    differ(std::to_string(missing.size()) + " of " + std::to_string(a.triangles.size()) +
+           " triangles join other vertices (or wind the other way)");
+}
+
+}  // namespace
+
+MeshComparison compare_meshes(const std::vector<NamedMesh>& a, const std::vector<NamedMesh>& b, double tolerance) {
+  MeshComparison out;
+  std::map<std::string, const NamedMesh*> by_name;
+  for (const NamedMesh& m : b) by_name[m.name] = &m;
+  for (const NamedMesh& m : a) {
+    ++out.meshes;
+    out.vertices += m.positions.size();
+    out.triangles += m.triangles.size();
+    auto it = by_name.find(m.name);
+    if (it == by_name.end()) {
+      out.differences.push_back({m.name, "only in A"});
+      continue;
+    }
+    compare_pair(m, *it->second, tolerance, out);
+    by_name.erase(it);
+  }
+  for (const auto& [name, mesh] : by_name) out.differences.push_back({name, "only in B"});
+  return out;
+}
+
+}  // namespace orchid

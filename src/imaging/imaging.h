@@ -1,0 +1,31 @@
+// Images, through OpenImageIO, loaded only when an image is touched (DESIGN.md
+// section 2: linking OpenImageIO costs ~350 ms and ~128 MB at process start). The
+// library itself links no image code: this loads the module orchidc-imaging.so with
+// dlopen on first use.
+#pragma once
+
+#include <string>
+
+#include "document/source.h"
+
+namespace orchid {
+
+struct ImageComparison {
+  int width_a = 0, height_a = 0, width_b = 0, height_b = 0;
+  double mean_error = 0, rms_error = 0, max_error = 0;  // per channel, 0 to 1
+  int max_x = 0, max_y = 0;                             // where the largest difference is
+  long long pixels = 0, pixels_over = 0;                // pixels with a channel off by more than the threshold
+  bool same_size() const { return width_a == width_b && height_a == height_b; }
+};
+
+// Compares two image files channel by channel. With `diff_path`, also writes the
+// absolute difference, brightened four times, as a PNG there. A missing module is a
+// MissingTool problem, an unreadable image a CannotOpen or BadInput problem.
+bool compare_images(const std::string& a, const std::string& b, double threshold, const std::string& diff_path,
+                    ImageComparison& result, Problems& problems);
+
+// Where the module is looked for: $ORCHID_IMAGING_MODULE, else orchidc-imaging.so
+// beside the running executable, else ../lib/orchidc/ from it.
+std::string imaging_module_path();
+
+}  // namespace orchid

@@ -1,0 +1,191 @@
+// POV-Ray child process. Debian's POV-Ray complains about a missing user povray.conf
+// on every run; it runs here with HOME pointing into the temporary folder, which holds
+// an empty one, so nothing outside that folder is read or written.
+#include "render/povray.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "render/png_chunks.h"
+
+namespace orchid {
+namespace {
+
+bool executable(const std::string& path) { return ::access(path.c_str(), X_OK) == 0; }
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool write_file(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out << bytes;
+  return static_cast<bool>(out.flush());
+}
+
+// A temporary folder, removed with everything in it when this goes out of scope.
+class TempDir {
+ public:
+  TempDir() {
+    const char* base = std::getenv("TMPDIR");
+    std::string pattern = std::string(base && *base ? base : "/tmp") + "/orchidc-render-XXXXXX";
+    if (::mkdtemp(pattern.data())) path_ = pattern;
+  }
+  ~TempDir() {
+    if (!path_.empty()) remove_tree(path_);
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  static void remove_tree(const std::string& dir) {
+    // Only what render_pov put there: a fixed, shallow set of names.
+    for (const char* f : {"scene.pov", "image.png", "log.txt", "home/.povray/3.7/povray.conf"})
+      ::unlink((dir + "/" + f).c_str());
+    for (const char* d : {"home/.povray/3.7", "home/.povray", "home", ""}) ::rmdir((dir + "/" + d).c_str());
+  }
+  std::string path_;
+};
+
+// The lines of a POV-Ray log that a person needs: errors, parse warnings and warnings.
+std::vector<std::string> notable_lines(const std::string& log, bool errors) {
+  std::vector<std::string> out;
+  std::istringstream in(log);
+  std::string line;
+  bool continuing = false;
+  while (std::getline(in, line)) {
+    const bool warning = line.find("Possible Parse Error") != std::string::npos ||
+                         line.find("Parse Warning") != std::string::npos || line.find("Warning:") == 0;
+    const bool error = line.find("Parse Error") != std::string::npos || line.find("Error") == 0 ||
+                       line.find("error") != std::string::npos;
+    if (warning || (errors && error)) {
+      out.push_back(line);
+      continuing = true;
+    } else if (continuing && !line.empty() && line[0] == ' ' && out.size() < 40) {
+      out.back() += " " + line.substr(line.find_first_not_of(' '));  // wrapped text of the same message
+    } else {
+      continuing = false;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string find_povray() {
+  if (const char* env = std::getenv("ORCHID_POVRAY"); env && *env) return executable(env) ? env : "";
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  std::size_t start = 0;
+  while (start <= dirs.size()) {
+    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
+    const std::string dir = dirs.substr(start, end - start);
+    if (!dir.empty() && executable(dir + "/povray")) return dir + "/povray";
+    start = end + 1;
+  }
+  return "";
+}
+
+RenderResult render_pov(const std::string& scene, const RenderOptions& options, Problems& problems) {
+  RenderResult result;
+  const std::string povray = find_povray();
+  if (povray.empty()) {
+    problems.add({ProblemKind::MissingTool, "", 0, 0, "",
+                  "POV-Ray is not installed (no 'povray' on PATH, and ORCHID_POVRAY is not set); "
+                  "on Debian: apt-get install povray"});
+    return result;
+  }
+  TempDir dir;
+  if (dir.path().empty() || ::mkdir((dir.path() + "/home").c_str(), 0700) != 0 ||
+      ::mkdir((dir.path() + "/home/.povray").c_str(), 0700) != 0 ||
+      ::mkdir((dir.path() + "/home/.povray/3.7").c_str(), 0700) != 0 ||
+      !write_file(dir.path() + "/home/.povray/3.7/povray.conf", "") || !write_file(dir.path() + "/scene.pov", scene)) {
+    problems.add({ProblemKind::Io, "", 0, 0, "", std::string("cannot prepare a folder for POV-Ray: ") + std::strerror(errno)});
+    return result;
+  }
+
+  std::vector<std::string> args = {povray, "-D", "+Iscene.pov", "+Oimage.png", "+FN",
+                                   "+W" + std::to_string(options.width), "+H" + std::to_string(options.height),
+                                   "-J",  // no jitter: the same scene gives the same pixels
+                                   "-V"};
+  if (options.quality == Quality::Final) {
+    args.insert(args.end(), {"+Q9", "+A0.05", "+AM2", "+R3"});
+  } else {
+    args.insert(args.end(), {"+Q8", "-A"});
+  }
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const std::string home = "HOME=" + dir.path() + "/home";
+
+  const auto started = std::chrono::steady_clock::now();
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    problems.add({ProblemKind::Io, "", 0, 0, "", std::string("cannot start POV-Ray: ") + std::strerror(errno)});
+    return result;
+  }
+  if (pid == 0) {
+    // The child: into the folder, its log to a file, then POV-Ray. Only async-signal-
+    // safe calls between fork and exec.
+    if (::chdir(dir.path().c_str()) != 0) ::_exit(127);
+    const int log = ::open("log.txt", O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    const int null = ::open("/dev/null", O_RDONLY);
+    if (log < 0 || null < 0) ::_exit(127);
+    ::dup2(null, 0);
+    ::dup2(log, 1);
+    ::dup2(log, 2);
+    ::putenv(const_cast<char*>(home.c_str()));
+    ::execv(povray.c_str(), argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  bool timed_out = false;
+  for (;;) {
+    const pid_t done = ::waitpid(pid, &status, WNOHANG);
+    if (done == pid) break;
+    if (done < 0 && errno != EINTR) break;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (elapsed > options.timeout_seconds) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      timed_out = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+  const std::string log = read_file(dir.path() + "/log.txt");
+  result.warnings = notable_lines(log, false);
+  const bool exited_ok = !timed_out && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  const std::string png = exited_ok ? read_file(dir.path() + "/image.png") : "";
+  if (!exited_ok || png.size() < 8) {
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%g", options.timeout_seconds);
+    std::string why = timed_out ? std::string("POV-Ray did not finish within ") + limit + " s (--timeout)"
+                      : WIFEXITED(status) && WEXITSTATUS(status) == 127 ? "POV-Ray could not be started"
+                      : WIFEXITED(status) ? "POV-Ray failed (exit " + std::to_string(WEXITSTATUS(status)) + ")"
+                                          : "POV-Ray was killed by signal " + std::to_string(WTERMSIG(status));
+    for (const std::string& line : notable_lines(log, true)) why += "\n  " + line;
+    problems.add({ProblemKind::ToolFailed, "", 0, 0, "", why});
+    return result;
+  }
+  result.png = strip_png_metadata(png);
+  return result;
+}
+
+}  // namespace orchid
