@@ -14,7 +14,8 @@ Comparison: byte for byte first. glTF files that differ are then compared as dat
 the JSON (buffers aside) must be equal, index accessors exactly, float accessors within
 TOLERANCE (1e-6: a micrometre for positions, in metres, and 1e-6 for normals and uvs),
 which leaves room for floating point that differs across compilers. A difference is
-printed as the JSON paths and accessors that differ, with the largest deviation.
+printed as the JSON paths and accessors that differ, with the largest deviation, and
+with `orchidc compare`'s verdict on the meshes (vertex and triangle order ignored).
 
   driver.py ORCHIDC ROOT            compare (exit 1 on any difference)
   driver.py ORCHIDC ROOT --update   rewrite the goldens from the current output
@@ -139,6 +140,9 @@ def main():
             expected = open(path, "rb").read()
             if kind == "gltf":
                 diffs = compare_gltf(expected, actual)
+                if diffs:  # and what `orchidc compare` makes of the meshes, vertex order aside
+                    code, log = run([orchidc, "compare", path, out])
+                    diffs.append("orchidc compare: " + log.decode().strip())
             elif kind == "render":
                 diffs = []
                 if expected != actual:
