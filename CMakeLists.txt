@@ -53,11 +53,13 @@ add_library(orchid STATIC
   src/cutout/triangulate.cpp   # the only CGAL translation unit
   src/cutout/lattice.cpp
   src/cutout/cutout_surface.cpp
+  src/cutout/fold_analysis.cpp
   src/sculpt/snap.cpp
   src/flower/flower.cpp
   src/export/gltf_writer.cpp   # tinygltf's header: here and in gltf_reader.cpp only
   src/export/gltf_reader.cpp
   src/export/pov_writer.cpp
+  src/export/analysis_writer.cpp
   src/export/output_file.cpp
   src/render/camera.cpp
   src/render/png_chunks.cpp
@@ -76,6 +78,7 @@ add_executable(orchidc
   cli/build.cpp
   cli/check.cpp
   cli/render.cpp
+  cli/analyze.cpp
   cli/compare.cpp
   cli/schema.cpp
 )

@@ -10,5 +10,6 @@ void add_check(CLI::App& app, int& exit_code);
 void add_schema(CLI::App& app, int& exit_code);
 void add_render(CLI::App& app, int& exit_code);
 void add_compare(CLI::App& app, int& exit_code);
+void add_analyze(CLI::App& app, int& exit_code);
 
 }  // namespace orchid::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
       "`orchidc schema` prints its JSON Schema), then build it:\n\n"
       "  orchidc build samples/cutouts/mitten.json -o mitten.glb -o mitten.png\n"
       "  orchidc render samples/cutout-flower.json -o flower.png --view front\n"
+      "  orchidc analyze samples/cutouts/mitten.json -o mitten.svg\n"
       "  orchidc compare expected.png actual.png\n"
       "  orchidc check samples/cutouts/mitten.json\n\n"
       "Exit codes: 0 success, 1 compare found a difference, 64 bad command line, 65 bad input\n"
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
   add_build(app, exit_code);
   add_check(app, exit_code);
   add_render(app, exit_code);
+  add_analyze(app, exit_code);
   add_compare(app, exit_code);
   add_schema(app, exit_code);
 
@@ -44,7 +46,7 @@ int main(int argc, char** argv) {
     }
   };
   if (argc > 1 && argv[1][0] != '-' && !is_command(argv[1])) {
-    std::fprintf(stderr, "orchidc: error: unknown command '%s' (the commands are build, check, render, compare and schema; "
+    std::fprintf(stderr, "orchidc: error: unknown command '%s' (the commands are build, check, render, analyze, compare and schema; "
                          "see orchidc --help)\n", argv[1]);
     return kUsage;
   }

@@ -15,6 +15,7 @@ add_executable(orchid_tests
   cutout/triangulate_test.cpp
   cutout/lattice_test.cpp
   cutout/cutout_surface_test.cpp
+  cutout/fold_analysis_test.cpp
   sculpt/snap_test.cpp
   flower/flower_test.cpp
   export/gltf_writer_test.cpp

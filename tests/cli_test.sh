@@ -60,6 +60,17 @@ cmp -s "$tmp/out" "$tmp/a.gltf" && ok "standard output holds the same glTF" || b
 perm=$(stat -c %a "$tmp/a.glb")
 [ "$perm" != 600 ] && ok "outputs are ordinary files (mode $perm)" || bad "outputs keep the temporary file's mode 600"
 
+expect_exit "analyze writes JSON and SVG" 0 "$orchidc" analyze "$sample" -o "$tmp/an.json" -o "$tmp/an.svg"
+python3 - "$tmp/an.json" "$tmp/an.svg" <<'PY' && ok "the analysis is orchid-analysis/1 JSON and well-formed SVG" || bad "analysis output"
+import json, sys, xml.dom.minidom
+a = json.load(open(sys.argv[1]))
+assert a["format"] == "orchid-analysis/1" and a["components"][0]["fold_axes"], a
+xml.dom.minidom.parse(sys.argv[2])
+PY
+expect_exit "analyze - writes JSON to standard output" 0 "$orchidc" analyze "$sample" -o -
+cmp -s "$tmp/out" "$tmp/an.json" && ok "the same JSON as the file" || bad "analyze - differs from the .json"
+expect_exit "analyze refuses other formats" 64 "$orchidc" analyze "$sample" -o "$tmp/an.png"
+
 expect_exit "schema succeeds" 0 "$orchidc" schema
 python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); assert "orchid/1" in json.dumps(s)' "$tmp/out" && ok "schema is JSON about orchid/1" || bad "schema is not JSON"
 

@@ -75,8 +75,17 @@ tinygltf::Value extras_for(const Part& part) {
   tinygltf::Value::Object orchid;
   orchid["kind"] = tinygltf::Value(std::string(kind_name(part.kind)));
   orchid["layer"] = tinygltf::Value(part.layer);
-  // Fold axes come with the fold analysis. tinygltf writes an empty array as null, so
-  // the key is left out until a part has an axis.
+  // The fold axes of the analysis, in document units on the canvas (the sketch as
+  // drawn). tinygltf writes an empty array as null, so a part without axes has no key.
+  tinygltf::Value::Array axes;
+  for (const FoldAxis& a : part.analysis.axes) {
+    tinygltf::Value::Object axis;
+    axis["kind"] = tinygltf::Value(std::string(axis_kind_name(a.kind)));
+    axis["from"] = tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(a.from.x), tinygltf::Value(a.from.y)});
+    axis["to"] = tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(a.to.x), tinygltf::Value(a.to.y)});
+    axes.push_back(tinygltf::Value(axis));
+  }
+  if (!axes.empty()) orchid["fold_axes"] = tinygltf::Value(axes);
   tinygltf::Value::Object extras;
   extras["orchid"] = tinygltf::Value(orchid);
   return tinygltf::Value(extras);

@@ -105,6 +105,7 @@ std::optional<Part> build_part(const Document& doc, const Component& c, Problems
   part.material = c.material;
   if (!c.material.color_given) part.material.color = default_color(c.kind);
   part.flat = build_cutout_surface(outline.ring, outline.spacing);
+  part.analysis = analyze_folds(outline.ring, doc.head);
   part.mesh = lay_flat(part.flat, c.layer * kLayerGapMetres / metres_per_unit(doc.units));
   if (c.snap) {
     const Vec2 t = snap_translation(outline.ring, doc.head);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cutout/fold_analysis.h"
 #include "document/document.h"
 #include "document/source.h"
 #include "geometry/mesh.h"
@@ -17,8 +18,9 @@ struct Part {
   ComponentKind kind = ComponentKind::Cutout;
   int layer = 0;
   Material material;
-  FlatMesh flat;  // the flat layout in canvas coordinates, as cut
-  Mesh3 mesh;     // the posed surface, in document units
+  FlatMesh flat;          // the flat layout in canvas coordinates, as cut
+  FoldAnalysis analysis;  // where it would fold, on the boundary-only triangulation
+  Mesh3 mesh;             // the posed surface, in document units
 };
 
 struct Flower {

@@ -3,6 +3,7 @@ add_executable(orchid_bench
   preprocess_bench.cpp
   triangulate_bench.cpp
   pov_bench.cpp
+  fold_bench.cpp
 )
 target_link_libraries(orchid_bench PRIVATE orchid benchmark::benchmark_main)
 

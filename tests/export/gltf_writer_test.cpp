@@ -35,7 +35,11 @@ TEST(WriteGltf, HasARootNodeAndANodeMeshAndMaterialPerPart) {
   EXPECT_EQ(j["meshes"][left["mesh"].get<int>()]["name"], "left");
   EXPECT_EQ(left["extras"]["orchid"]["kind"], "petal");
   EXPECT_EQ(left["extras"]["orchid"]["layer"], 1);
-  EXPECT_FALSE(left["extras"]["orchid"].contains("fold_axes"));  // no analysis yet, and never null
+  const auto& axes = left["extras"]["orchid"]["fold_axes"];  // a rectangle: the default axis of Fig. 10
+  ASSERT_TRUE(axes.is_array());
+  ASSERT_EQ(axes.size(), 1u);
+  EXPECT_EQ(axes[0]["kind"], "default");
+  EXPECT_EQ(axes[0]["from"].size(), 2u);
   const auto& prim = j["meshes"][left["mesh"].get<int>()]["primitives"][0];
   for (const char* a : {"POSITION", "NORMAL", "TEXCOORD_0"}) EXPECT_TRUE(prim["attributes"].contains(a)) << a;
   EXPECT_TRUE(prim.contains("indices"));

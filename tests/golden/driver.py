@@ -6,6 +6,8 @@ Cases:
   golden/cutouts/<stem>-expected.gltf   orchidc build samples/cutouts/<stem>.json -o X.gltf
   golden/errors/<stem>-expected.txt     orchidc check tests/data/bad/<stem>.json: the exit
                                         code and every line it prints, exactly
+  golden/analysis/<stem>-expected.json  orchidc analyze samples/cutouts/<stem>.json -o X.json, exactly
+  golden/analysis/<stem>-expected.svg   orchidc analyze samples/cutouts/<stem>.json -o X.svg, exactly
   golden/renders/<stem>-expected.png    orchidc render SAMPLE --size 320x240 (three-quarter,
                                         final), compared by `orchidc compare` with its default
                                         thresholds: at most 0.2% of pixels off by more than 0.1
@@ -20,10 +22,17 @@ with `orchidc compare`'s verdict on the meshes (vertex and triangle order ignore
   driver.py ORCHIDC ROOT            compare (exit 1 on any difference)
   driver.py ORCHIDC ROOT --update   rewrite the goldens from the current output
 """
-import base64, json, os, struct, subprocess, sys, tempfile
+import base64, difflib, json, os, struct, subprocess, sys, tempfile
 
 TOLERANCE = 1e-6
 ROOT = "."
+
+# The command that makes each kind of golden output (the error goldens run `check`).
+COMMANDS = {
+    "gltf": ["build", "{source}", "-o", "{out}"],
+    "analysis": ["analyze", "{source}", "-o", "{out}"],
+    "render": ["render", "{source}", "-o", "{out}", "--size", "320x240"],
+}
 
 def load_gltf(data):
     if data[:4] == b"glTF":
@@ -100,6 +109,9 @@ def main():
         for folder, case in (("samples", "samples"), ("samples/cutouts", "cutouts")):
             for stem in sorted(f[:-5] for f in os.listdir(os.path.join(root, folder)) if f.endswith(".json")):
                 cases.append(("gltf", stem, f"{folder}/{stem}.json", f"golden/{case}/{stem}-expected.gltf"))
+        for stem in sorted(f[:-5] for f in os.listdir(os.path.join(root, "samples/cutouts")) if f.endswith(".json")):
+            for ext in ("json", "svg"):
+                cases.append(("analysis", stem, f"samples/cutouts/{stem}.json", f"golden/analysis/{stem}-expected.{ext}"))
         for folder in ("samples", "samples/cutouts"):
             for stem in sorted(f[:-5] for f in os.listdir(os.path.join(root, folder)) if f.endswith(".json")):
                 cases.append(("render", stem, f"{folder}/{stem}.json", f"golden/renders/{stem}-expected.png"))
@@ -107,19 +119,11 @@ def main():
             cases.append(("error", stem, f"tests/data/bad/{stem}.json", f"golden/errors/{stem}-expected.txt"))
         for kind, stem, source, golden in cases:
             count += 1
-            if kind == "gltf":
-                out = os.path.join(tmp, stem + ".gltf")
-                code, log = run([orchidc, "build", source, "-o", out])
+            if kind in COMMANDS:
+                out = os.path.join(tmp, stem + "-" + os.path.basename(golden).replace("-expected", ""))
+                code, log = run([orchidc] + [a.format(source=source, out=out) for a in COMMANDS[kind]])
                 if code != 0:
-                    print(f"FAIL {golden}: orchidc exited {code}\n{log.decode()}")
-                    failures += 1
-                    continue
-                actual = open(out, "rb").read()
-            elif kind == "render":
-                out = os.path.join(tmp, stem + ".png")
-                code, log = run([orchidc, "render", source, "-o", out, "--size", "320x240"])
-                if code != 0:
-                    print(f"FAIL {golden}: orchidc render exited {code}\n{log.decode()}")
+                    print(f"FAIL {golden}: orchidc {COMMANDS[kind][0]} exited {code}\n{log.decode()}")
                     failures += 1
                     continue
                 actual = open(out, "rb").read()
@@ -155,6 +159,9 @@ def main():
                             if os.path.exists(f):
                                 os.replace(f, os.path.join(keep, os.path.basename(f)))
                         diffs = [log.decode().strip(), f"actual and difference images kept in {keep}/"]
+            elif kind == "analysis":
+                diffs = [] if expected == actual else list(difflib.unified_diff(
+                    expected.decode().splitlines(), actual.decode().splitlines(), "expected", "actual", lineterm="", n=1))
             else:
                 diffs = [] if expected == actual else [
                     "expected:\n" + expected.decode(errors="replace") + "got:\n" + actual.decode(errors="replace")]

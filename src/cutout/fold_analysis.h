@@ -1,0 +1,63 @@
+// Fold analysis of a paper cutout (sculpture paper sections 5, 6.2, 6.3, Figs. 8-11):
+// where a sheet of paper of this shape would fold. It runs on the boundary-only
+// constrained Delaunay triangulation of the flat outline, apart from the
+// level-of-detail mesh (interior points would make every inner triangle a junction).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "geometry/mesh.h"
+#include "geometry/vec.h"
+
+namespace orchid {
+
+// Teddy's classes (Igarashi et al. 1999; the sculpture paper's Fig. 8): a terminal
+// triangle has two edges on the silhouette, a sleeve one, a junction none. (The
+// paper's text says "one, two or no" in that order; its Fig. 8 and Teddy agree on
+// two, one, none, which is what is meant.)
+enum class TriangleClass : std::uint8_t { Terminal, Sleeve, Junction };
+
+struct FoldAxis {
+  enum class Kind {
+    JunctionTerminal,  // Fig. 11(b): between a junction and a terminal branch
+    JunctionJunction,  // Fig. 11(c): the shortest edge between two junctions
+    Narrowing,         // beyond the paper: a neck between facing concavities with no junction
+    Default,           // Fig. 10: no concavity to fold about
+    Crease,            // a user's fold line
+  };
+  Kind kind = Kind::Default;
+  Vec2 from, to;                   // on the outline (for Default: through the head's nearest point)
+  std::uint32_t a = 0, b = 0;      // ring indices of from and to (not for Default)
+};
+const char* axis_kind_name(FoldAxis::Kind kind);
+
+// One side of an axis: the triangles of the boundary-only mesh that the axis and the
+// silhouette walk from `from` to `to` (counter-clockwise) enclose.
+struct FoldableArea {
+  int axis = 0;
+  int parent = -1;                 // the smallest area that strictly contains this one
+  double area = 0;
+  std::vector<std::uint32_t> triangles;  // indices into the boundary-only mesh
+  std::vector<Vec2> perimeter;     // the polygon: the silhouette walk, closed by the axis
+};
+
+struct FoldAnalysis {
+  FlatMesh mesh;                         // the boundary-only triangulation of the ring
+  std::vector<TriangleClass> classes;    // of every triangle, before pruning
+  std::vector<char> pruned;              // per triangle: cut away as too small to fold
+  std::vector<TriangleClass> reclassified;  // of every kept triangle, after pruning
+  std::vector<FoldAxis> axes;
+  std::vector<FoldableArea> areas;       // two per axis (one for Default: the whole part)
+};
+
+// `ring` is a prepared outline (counter-clockwise, simple); `head` the flower head, for
+// the default axis of Fig. 10.
+FoldAnalysis analyze_folds(const std::vector<Vec2>& ring, Vec2 head);
+
+// The smallest foldable area whose perimeter contains p (the paper's smallest-on-top
+// pick), or -1 if p is in none.
+int pick_area(const FoldAnalysis& analysis, Vec2 p);
+
+}  // namespace orchid
