@@ -79,6 +79,10 @@ int compare_image_files(const CompareArgs& args) {
     std::printf("differ: the images are %dx%d and %dx%d\n", c.width_a, c.height_a, c.width_b, c.height_b);
     return kDiffer;
   }
+  if (!c.same_channels()) {  // a grey image is not a colour one, nor RGB an RGBA one
+    std::printf("differ: the images have %d and %d channels\n", c.channels_a, c.channels_b);
+    return kDiffer;
+  }
   const double percent = c.pixels > 0 ? 100.0 * static_cast<double>(c.pixels_over) / static_cast<double>(c.pixels) : 0;
   const bool equal = percent <= args.percent;
   if (!args.diff.empty()) {

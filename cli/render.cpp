@@ -1,4 +1,5 @@
 // orchidc render DOC -o OUT.png: a PNG with an automatic camera, rendered by POV-Ray.
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -37,6 +38,16 @@ int run_render(const RenderArgs& args) {
     std::fprintf(stderr, "orchidc render: error: --quality must be draft or final, not '%s'\n", args.quality.c_str());
     return kUsage;
   }
+  if (!args.scene.empty() && (args.scene == args.output || args.scene.size() < 4 ||
+                              args.scene.compare(args.scene.size() - 4, 4, ".pov") != 0)) {
+    std::fprintf(stderr, "orchidc render: error: --scene must be a .pov file other than the output, not '%s'\n",
+                 args.scene.c_str());
+    return kUsage;
+  }
+  if (!(args.timeout > 0) || !std::isfinite(args.timeout)) {
+    std::fprintf(stderr, "orchidc render: error: --timeout must be a positive number of seconds\n");
+    return kUsage;
+  }
   if (args.output.size() < 4 || args.output.compare(args.output.size() - 4, 4, ".png") != 0) {
     std::fprintf(stderr, "orchidc render: error: the output must be a .png file, not '%s'\n", args.output.c_str());
     return kUsage;
@@ -69,7 +80,7 @@ void add_render(CLI::App& app, int& exit_code) {
   cmd->add_option("--view", args->view, "front, three-quarter, side or top")->capture_default_str();
   cmd->add_option("--size", args->size, "WIDTHxHEIGHT in pixels")->capture_default_str();
   cmd->add_option("--quality", args->quality, "draft (hard shadows, no anti-aliasing) or final")->capture_default_str();
-  cmd->add_option("--timeout", args->timeout, "seconds before POV-Ray is stopped")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--timeout", args->timeout, "seconds before POV-Ray is stopped")->capture_default_str();
   cmd->add_option("--scene", args->scene, "also write the POV-Ray scene to this file");
   cmd->callback([args, &exit_code] { exit_code = run_render(*args); });
 }

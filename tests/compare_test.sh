@@ -23,6 +23,26 @@ expect_exit "images of two sizes differ" 1 "$orchidc" compare "$tmp/f.png" "$tmp
 expect_exit "a PNG and a glTF cannot be compared" 64 "$orchidc" compare "$tmp/f.png" "$tmp/f.glb"
 expect_exit "a missing file cannot be opened" 66 "$orchidc" compare "$tmp/none.png" "$tmp/f.png"
 expect_exit "a missing glTF cannot be opened" 66 "$orchidc" compare "$tmp/none.glb" "$tmp/f.glb"
+oiiotool "$tmp/f.png" --ch R -o "$tmp/grey.png"
+expect_exit "a grey image differs from the colour one" 1 "$orchidc" compare "$tmp/f.png" "$tmp/grey.png"
+grep -q "channels" "$tmp/out" && ok "it says the channels differ" || bad "channels: $(cat "$tmp/out")"
+# A .gltf with its buffer in a file beside it is read from its own folder, wherever we are.
+mkdir -p "$tmp/ext/a" "$tmp/ext/b"
+python3 - "$tmp/f.gltf" "$tmp/ext" <<'PY'
+import base64, json, os, sys
+doc = json.load(open(sys.argv[1]))
+data = base64.b64decode(doc["buffers"][0]["uri"].split(",", 1)[1])
+moved = bytearray(data)
+moved[0:4] = b"\x00\x00\x80\x3f"  # the first x becomes 1 m
+for sub, blob in (("a", data), ("b", bytes(moved))):
+    doc["buffers"][0]["uri"] = "buf.bin"
+    open(os.path.join(sys.argv[2], sub, "buf.bin"), "wb").write(blob)
+    json.dump(doc, open(os.path.join(sys.argv[2], sub, "m.gltf"), "w"))
+open(os.path.join(sys.argv[2], "buf.bin"), "wb").write(data)  # a decoy where the working folder is
+PY
+(cd "$tmp/ext" && "$orchidc" compare a/m.gltf b/m.gltf >"$tmp/out" 2>&1); code=$?
+[ $code -eq 1 ] && ok "external buffers are read beside each glTF (exit 1)" || bad "external buffers: exit $code $(cat "$tmp/out")"
+
 echo "not a png" >"$tmp/bad.png"
 expect_exit "a file that is not a PNG is bad data" 65 "$orchidc" compare "$tmp/bad.png" "$tmp/f.png"
 expect_exit "without the image module images cannot be compared" 69 env ORCHID_IMAGING_MODULE=/nonexistent.so "$orchidc" compare "$tmp/f.png" "$tmp/f.png"

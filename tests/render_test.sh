@@ -53,7 +53,15 @@ expect_exit "render writes PNG only" 64 "$orchidc" render "$sample" -o "$tmp/x.j
 expect_exit "no POV-Ray on PATH is a missing tool" 69 env PATH=/nonexistent "$orchidc" render "$sample" -o "$tmp/x.png"
 grep -q "apt-get install povray" "$tmp/err" && ok "it says how to install POV-Ray" || bad "no install hint: $(cat "$tmp/err")"
 [ ! -e "$tmp/x.png" ] && ok "no output without POV-Ray" || bad "an output was written without POV-Ray"
-expect_exit "a render past its timeout is stopped" 70 "$orchidc" render "$sample" -o "$tmp/x.png" --size 4000x3000 --timeout 0.2
+mkdir -p "$tmp/t2"
+expect_exit "a render past its timeout is stopped" 70 env TMPDIR="$tmp/t2" "$orchidc" render "$sample" -o "$tmp/x.png" --size 4000x3000 --timeout 1
 grep -q "did not finish within" "$tmp/err" && ok "it says the render timed out" || bad "timeout message: $(cat "$tmp/err")"
+[ -z "$(ls -A "$tmp/t2")" ] && ok "a stopped render leaves nothing in TMPDIR" || bad "left after a timeout: $(ls -A "$tmp/t2"/*)"
+pgrep -f "orchidc-render" >/dev/null && bad "a POV-Ray is still running" || ok "no POV-Ray is left running"
+expect_exit "a timeout that is not a number is a usage error" 64 "$orchidc" render "$sample" -o "$tmp/x.png" --timeout nan
+expect_exit "--scene must be a .pov file" 64 "$orchidc" render "$sample" -o "$tmp/x.png" --scene "$tmp/x.png"
+printf 'Output_Alpha=on\nFile_Gamma=1.0\n' >"$tmp/evil.ini"
+POVINI="$tmp/evil.ini" "$orchidc" render "$sample" -o "$tmp/ini.png" --size 200x150 --quality draft
+cmp -s "$tmp/a.png" "$tmp/ini.png" && ok "POVINI in the environment does not change a render" || bad "POVINI changed the render"
 
 finish

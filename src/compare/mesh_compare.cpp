@@ -5,15 +5,20 @@
 #include <cstdint>
 #include <cstdio>
 #include <map>
+#include <tuple>
 #include <unordered_map>
 
 namespace orchid {
 namespace {
 
 
-// A triangle with its smallest index first, so that rotations compare equal.
-Triangle canonical(Triangle t) {
-  std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+// A triangle rotated to start at its lexicographically smallest corner, so that
+// rotations compare equal and the winding is kept.
+Triangle canonical_by_position(Triangle t, const std::vector<Vec3>& p) {
+  auto less = [&](std::uint32_t i, std::uint32_t j) {
+    return std::tie(p[i].x, p[i].y, p[i].z) < std::tie(p[j].x, p[j].y, p[j].z);
+  };
+  std::rotate(t.begin(), std::min_element(t.begin(), t.end(), less), t.end());
   return t;
 }
 
@@ -77,13 +82,22 @@ void compare_pair(const NamedMesh& a, const NamedMesh& b, double tolerance, Mesh
     out.max_deviation = std::max(out.max_deviation, worst_unmatched);
     return;
   }
-  std::vector<Triangle> mapped, theirs;
+  // Triangles as the positions of B's vertices they join, so that coincident vertices
+  // (a seam) matched the other way round still make the same triangles.
+  using Corners = std::array<std::array<double, 3>, 3>;
+  auto corners = [&](Triangle t) {
+    t = canonical_by_position(t, b.positions);
+    Corners c;
+    for (int k = 0; k < 3; ++k) c[k] = {b.positions[t[k]].x, b.positions[t[k]].y, b.positions[t[k]].z};
+    return c;
+  };
+  std::vector<Corners> mapped, theirs;
   mapped.reserve(a.triangles.size());
-  for (const Triangle& t : a.triangles) mapped.push_back(canonical({match[t[0]], match[t[1]], match[t[2]]}));
-  for (const Triangle& t : b.triangles) theirs.push_back(canonical(t));
+  for (const Triangle& t : a.triangles) mapped.push_back(corners({match[t[0]], match[t[1]], match[t[2]]}));
+  for (const Triangle& t : b.triangles) theirs.push_back(corners(t));
   std::sort(mapped.begin(), mapped.end());
   std::sort(theirs.begin(), theirs.end());
-  std::vector<Triangle> missing;
+  std::vector<Corners> missing;
   std::set_difference(mapped.begin(), mapped.end(), theirs.begin(), theirs.end(), std::back_inserter(missing));
   if (!missing.empty())
     differ(std::to_string(missing.size()) + " of " + std::to_string(a.triangles.size()) +
@@ -94,21 +108,25 @@ void compare_pair(const NamedMesh& a, const NamedMesh& b, double tolerance, Mesh
 
 MeshComparison compare_meshes(const std::vector<NamedMesh>& a, const std::vector<NamedMesh>& b, double tolerance) {
   MeshComparison out;
-  std::map<std::string, const NamedMesh*> by_name;
-  for (const NamedMesh& m : b) by_name[m.name] = &m;
+  // Meshes of one name are paired in the order they come (names may repeat).
+  std::map<std::string, std::vector<const NamedMesh*>> by_name;
+  for (const NamedMesh& m : b) by_name[m.name].push_back(&m);
+  std::map<std::string, std::size_t> used;
   for (const NamedMesh& m : a) {
     ++out.meshes;
     out.vertices += m.positions.size();
     out.triangles += m.triangles.size();
     auto it = by_name.find(m.name);
-    if (it == by_name.end()) {
+    std::size_t& k = used[m.name];
+    if (it == by_name.end() || k >= it->second.size()) {
       out.differences.push_back({m.name, "only in A"});
       continue;
     }
-    compare_pair(m, *it->second, tolerance, out);
-    by_name.erase(it);
+    compare_pair(m, *it->second[k++], tolerance, out);
   }
-  for (const auto& [name, mesh] : by_name) out.differences.push_back({name, "only in B"});
+  for (const auto& [name, meshes] : by_name)
+    for (std::size_t k = used.count(name) ? used[name] : 0; k < meshes.size(); ++k)
+      out.differences.push_back({name, "only in B"});
   return out;
 }
 

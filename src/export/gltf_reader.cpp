@@ -47,6 +47,7 @@ Matrix local_matrix(const tinygltf::Node& node) {
 bool read_accessor(const tinygltf::Model& model, int index, int width, std::vector<double>& out) {
   if (index < 0 || index >= static_cast<int>(model.accessors.size())) return false;
   const tinygltf::Accessor& a = model.accessors[static_cast<std::size_t>(index)];
+  if (a.sparse.isSparse) return false;  // not read: refused rather than read wrong
   if (a.bufferView < 0 || a.bufferView >= static_cast<int>(model.bufferViews.size())) return false;
   const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(a.bufferView)];
   if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size())) return false;
@@ -96,21 +97,32 @@ std::optional<std::vector<NamedMesh>> read_gltf_meshes(const std::string& path, 
     problems.add({ProblemKind::Io, path, 0, 0, "", "read error"});
     return std::nullopt;
   }
-  return read_gltf_meshes_from_memory(bytes.str(), path, problems);
+  const std::size_t slash = path.find_last_of('/');
+  return read_gltf_meshes_from_memory(bytes.str(), path, slash == std::string::npos ? "." : path.substr(0, slash + 1),
+                                      problems);
 }
 
 std::optional<std::vector<NamedMesh>> read_gltf_meshes_from_memory(const std::string& bytes, const std::string& path,
-                                                                   Problems& problems) {
+                                                                   const std::string& folder, Problems& problems) {
   tinygltf::TinyGLTF loader;
   tinygltf::Model model;
   std::string err, warn;
   loader.SetImageLoader(no_images, nullptr);
+  if (folder.empty()) {
+    // No folder: a buffer outside the bytes is refused rather than looked for here.
+    tinygltf::FsCallbacks fs{&tinygltf::FileExists, &tinygltf::ExpandFilePath,
+                             [](std::vector<unsigned char>*, std::string* e, const std::string& f, void*) {
+                               if (e) *e = "external file " + f + " is not read";
+                               return false;
+                             },
+                             &tinygltf::WriteWholeFile, nullptr};
+    loader.SetFsCallbacks(fs);
+  }
   const bool binary = bytes.compare(0, 4, "glTF") == 0;
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
-  // An empty base folder: only embedded (data URI or GLB) buffers are read.
-  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, static_cast<unsigned int>(bytes.size()), "")
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, static_cast<unsigned int>(bytes.size()), folder)
                          : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
-                                                      static_cast<unsigned int>(bytes.size()), "");
+                                                      static_cast<unsigned int>(bytes.size()), folder);
   if (!ok) {
     problems.add({ProblemKind::BadInput, path, 0, 0, "", "not a glTF file tinygltf can read: " + (err.empty() ? warn : err)});
     return std::nullopt;
@@ -170,7 +182,9 @@ std::optional<std::vector<NamedMesh>> meshes_of(const tinygltf::Model& model, co
     meshes.push_back(std::move(out));
   }
   if (malformed) {
-    problems.add({ProblemKind::BadInput, path, 0, 0, "", "the glTF has accessors, indices or nodes that do not fit"});
+    problems.add({ProblemKind::BadInput, path, 0, 0, "",
+                  "the glTF has accessors, indices or nodes that do not fit (or sparse accessors, which "
+                  "orchidc compare does not read)"});
     return std::nullopt;
   }
   return meshes;

@@ -23,8 +23,9 @@ struct NamedMesh {
 std::optional<std::vector<NamedMesh>> read_gltf_meshes(const std::string& path, Problems& problems);
 
 // The same from bytes in memory (binary glTF when they start with "glTF"); `name` is
-// used in messages. External buffers are not read.
+// used in messages, and external buffers are read from `folder` (the file's own folder
+// for read_gltf_meshes; pass "" to refuse them).
 std::optional<std::vector<NamedMesh>> read_gltf_meshes_from_memory(const std::string& bytes, const std::string& name,
-                                                                   Problems& problems);
+                                                                   const std::string& folder, Problems& problems);
 
 }  // namespace orchid

@@ -76,6 +76,7 @@ bool compare_images(const std::string& a, const std::string& b, double threshold
     return false;
   }
   result.width_a = out.width_a, result.height_a = out.height_a, result.width_b = out.width_b, result.height_b = out.height_b;
+  result.channels_a = out.channels_a, result.channels_b = out.channels_b;
   result.mean_error = out.mean_error, result.rms_error = out.rms_error, result.max_error = out.max_error;
   result.max_x = out.max_x, result.max_y = out.max_y;
   result.pixels = out.pixels, result.pixels_over = out.pixels_over;

@@ -11,11 +11,12 @@
 namespace orchid {
 
 struct ImageComparison {
-  int width_a = 0, height_a = 0, width_b = 0, height_b = 0;
+  int width_a = 0, height_a = 0, width_b = 0, height_b = 0, channels_a = 0, channels_b = 0;
   double mean_error = 0, rms_error = 0, max_error = 0;  // per channel, 0 to 1
   int max_x = 0, max_y = 0;                             // where the largest difference is
   long long pixels = 0, pixels_over = 0;                // pixels with a channel off by more than the threshold
   bool same_size() const { return width_a == width_b && height_a == height_b; }
+  bool same_channels() const { return channels_a == channels_b; }
 };
 
 // Compares two image files channel by channel. With `diff_path`, also writes the

@@ -4,10 +4,10 @@
 
 extern "C" {
 
-#define ORCHID_IMAGING_ABI 1
+#define ORCHID_IMAGING_ABI 2
 
 struct OrchidImageCompare {
-  int width_a, height_a, width_b, height_b;
+  int width_a, height_a, width_b, height_b, channels_a, channels_b;
   double mean_error, rms_error, max_error;
   int max_x, max_y;
   long long pixels, pixels_over;

@@ -31,10 +31,9 @@ extern "C" __attribute__((visibility("default"))) int orchid_compare_images(cons
     if (!B.read(0, 0, true, TypeDesc::FLOAT)) return set_error(out, 2, B.geterror()), 0;
     const ImageSpec &sa = A.spec(), &sb = B.spec();
     out->width_a = sa.width, out->height_a = sa.height, out->width_b = sb.width, out->height_b = sb.height;
-    if (sa.width != sb.width || sa.height != sb.height) return 1;
-    // Compare the channels both have (an RGB image against RGBA compares RGB).
-    ROI roi = get_roi(sa);
-    roi.chend = std::min(sa.nchannels, sb.nchannels);
+    out->channels_a = sa.nchannels, out->channels_b = sb.nchannels;
+    if (sa.width != sb.width || sa.height != sb.height || sa.nchannels != sb.nchannels) return 1;
+    const ROI roi = get_roi(sa);
     const auto r = ImageBufAlgo::compare(A, B, static_cast<float>(threshold), static_cast<float>(threshold), roi);
     // r.error is set whenever values fail the threshold; only the buffers' own errors are failures.
     if (A.has_error() || B.has_error()) return set_error(out, 0, "comparison failed: " + A.geterror() + B.geterror()), 0;

@@ -1,5 +1,4 @@
-// Automatic framing. The flower is fitted by its bounding sphere, which keeps the
-// framing the same whatever the part order and whichever way a part was folded.
+// Automatic framing: every vertex is fitted in perspective, with a margin.
 #include "render/camera.h"
 
 #include <algorithm>
@@ -34,8 +33,11 @@ Vec3 direction(View view) {
     case View::Front: return {0, 0, 1};
     // From the viewer's right and above: the view that shows folds toward the viewer.
     case View::ThreeQuarter: return {std::sin(35 * deg) * std::cos(25 * deg), std::sin(25 * deg), std::cos(35 * deg) * std::cos(25 * deg)};
-    case View::Side: return {std::cos(8 * deg), std::sin(8 * deg), 0};
-    case View::Top: return {0, 1, 0};
+    // From the viewer's right, a little above and in front, for the same reason.
+    case View::Side: return {std::cos(10 * deg) * std::cos(8 * deg), std::sin(8 * deg), std::sin(10 * deg)};
+    // From above, tipped 10 degrees toward the viewer: a flat flower seen exactly
+    // edge-on would vanish.
+    case View::Top: return {0, std::cos(10 * deg), std::sin(10 * deg)};
   }
   return {0, 0, 1};
 }

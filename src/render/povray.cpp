@@ -5,6 +5,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -44,20 +46,20 @@ class TempDir {
   TempDir() {
     const char* base = std::getenv("TMPDIR");
     std::string pattern = std::string(base && *base ? base : "/tmp") + "/orchidc-render-XXXXXX";
-    if (::mkdtemp(pattern.data())) path_ = pattern;
+    if (!::mkdtemp(pattern.data())) return;
+    // Absolute, since POV-Ray runs inside it and HOME points into it.
+    std::error_code ec;
+    path_ = std::filesystem::absolute(pattern, ec).string();
+    if (ec) path_ = pattern;
   }
   ~TempDir() {
-    if (!path_.empty()) remove_tree(path_);
+    // Everything in it, whatever POV-Ray left (a .pov-state file after a timeout).
+    std::error_code ec;
+    if (!path_.empty()) std::filesystem::remove_all(path_, ec);
   }
   const std::string& path() const { return path_; }
 
  private:
-  static void remove_tree(const std::string& dir) {
-    // Only what render_pov put there: a fixed, shallow set of names.
-    for (const char* f : {"scene.pov", "image.png", "log.txt", "home/.povray/3.7/povray.conf"})
-      ::unlink((dir + "/" + f).c_str());
-    for (const char* d : {"home/.povray/3.7", "home/.povray", "home", ""}) ::rmdir((dir + "/" + d).c_str());
-  }
   std::string path_;
 };
 
@@ -87,14 +89,19 @@ std::vector<std::string> notable_lines(const std::string& log, bool errors) {
 }  // namespace
 
 std::string find_povray() {
-  if (const char* env = std::getenv("ORCHID_POVRAY"); env && *env) return executable(env) ? env : "";
+  auto absolute = [](const std::string& p) {
+    std::error_code ec;
+    const auto a = std::filesystem::absolute(p, ec);
+    return ec ? p : a.string();
+  };
+  if (const char* env = std::getenv("ORCHID_POVRAY"); env && *env) return executable(env) ? absolute(env) : "";
   const char* path = std::getenv("PATH");
   std::string dirs = path ? path : "/usr/bin:/bin";
   std::size_t start = 0;
   while (start <= dirs.size()) {
     const std::size_t end = std::min(dirs.find(':', start), dirs.size());
     const std::string dir = dirs.substr(start, end - start);
-    if (!dir.empty() && executable(dir + "/povray")) return dir + "/povray";
+    if (!dir.empty() && executable(dir + "/povray")) return absolute(dir + "/povray");
     start = end + 1;
   }
   return "";
@@ -104,9 +111,11 @@ RenderResult render_pov(const std::string& scene, const RenderOptions& options, 
   RenderResult result;
   const std::string povray = find_povray();
   if (povray.empty()) {
+    const char* env = std::getenv("ORCHID_POVRAY");
     problems.add({ProblemKind::MissingTool, "", 0, 0, "",
-                  "POV-Ray is not installed (no 'povray' on PATH, and ORCHID_POVRAY is not set); "
-                  "on Debian: apt-get install povray"});
+                  env && *env ? std::string("ORCHID_POVRAY names '") + env + "', which is not an executable program"
+                              : "POV-Ray is not installed (no 'povray' on PATH, and ORCHID_POVRAY is not set); "
+                                "on Debian: apt-get install povray"});
     return result;
   }
   TempDir dir;
@@ -118,10 +127,11 @@ RenderResult render_pov(const std::string& scene, const RenderOptions& options, 
     return result;
   }
 
-  std::vector<std::string> args = {povray, "-D", "+Iscene.pov", "+Oimage.png", "+FN",
+  // Every option that changes the pixels is given, so that no povray.ini can: PNG,
+  // no alpha, sRGB file gamma, no jitter (the same scene gives the same pixels).
+  std::vector<std::string> args = {povray, "-D", "+Iscene.pov", "+Oimage.png", "+FN", "-UA", "File_Gamma=sRGB",
                                    "+W" + std::to_string(options.width), "+H" + std::to_string(options.height),
-                                   "-J",  // no jitter: the same scene gives the same pixels
-                                   "-V"};
+                                   "-J", "-V"};
   if (options.quality == Quality::Final) {
     args.insert(args.end(), {"+Q9", "+A0.05", "+AM2", "+R3"});
   } else {
@@ -130,7 +140,11 @@ RenderResult render_pov(const std::string& scene, const RenderOptions& options, 
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  const std::string home = "HOME=" + dir.path() + "/home";
+  // A clean environment: POVINI or a user's POV-Ray settings must not change a render.
+  std::vector<std::string> env = {"HOME=" + dir.path() + "/home", "PATH=/usr/local/bin:/usr/bin:/bin", "LC_ALL=C"};
+  std::vector<char*> envp;
+  for (std::string& e : env) envp.push_back(e.data());
+  envp.push_back(nullptr);
 
   const auto started = std::chrono::steady_clock::now();
   const pid_t pid = ::fork();
@@ -139,8 +153,9 @@ RenderResult render_pov(const std::string& scene, const RenderOptions& options, 
     return result;
   }
   if (pid == 0) {
-    // The child: into the folder, its log to a file, then POV-Ray. Only async-signal-
-    // safe calls between fork and exec.
+    // The child: into the folder, its log to a file, then POV-Ray, dying with orchidc.
+    // Only async-signal-safe calls between fork and exec.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::chdir(dir.path().c_str()) != 0) ::_exit(127);
     const int log = ::open("log.txt", O_WRONLY | O_CREAT | O_TRUNC, 0600);
     const int null = ::open("/dev/null", O_RDONLY);
@@ -148,8 +163,7 @@ RenderResult render_pov(const std::string& scene, const RenderOptions& options, 
     ::dup2(null, 0);
     ::dup2(log, 1);
     ::dup2(log, 2);
-    ::putenv(const_cast<char*>(home.c_str()));
-    ::execv(povray.c_str(), argv.data());
+    ::execve(povray.c_str(), argv.data(), envp.data());
     ::_exit(127);
   }
   int status = 0;

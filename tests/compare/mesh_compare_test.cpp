@@ -65,5 +65,20 @@ TEST(CompareMeshes, MatchesCoincidentVerticesOneToOne) {
   EXPECT_FALSE(compare_meshes({a}, {b}, 1e-6).equal());
 }
 
+TEST(CompareMeshes, DoesNotMindWhichOfTwoCoincidentVerticesATriangleUses) {
+  // A seam: vertices 1 and 2 stand at one place; B lists them the other way round.
+  NamedMesh a{"seam", {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {{0, 1, 3}, {2, 4, 3}}};
+  NamedMesh b{"seam", {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {{0, 2, 3}, {1, 4, 3}}};
+  const auto c = compare_meshes({a}, {b}, 1e-6);
+  EXPECT_TRUE(c.equal()) << c.differences[0].what;
+}
+
+TEST(CompareMeshes, SeesAnExtraMeshOfTheSameName) {
+  const auto c = compare_meshes({square()}, {square(), square()}, 1e-6);
+  ASSERT_EQ(c.differences.size(), 1u);
+  EXPECT_EQ(c.differences[0].what, "only in B");
+  EXPECT_FALSE(compare_meshes({square(), square()}, {square()}, 1e-6).equal());
+}
+
 }  // namespace
 }  // namespace orchid
