@@ -54,6 +54,7 @@ add_library(orchid STATIC
   src/cutout/lattice.cpp
   src/cutout/cutout_surface.cpp
   src/cutout/fold_analysis.cpp
+  src/sculpt/fold.cpp
   src/sculpt/snap.cpp
   src/flower/flower.cpp
   src/export/gltf_writer.cpp   # tinygltf's header: here and in gltf_reader.cpp only

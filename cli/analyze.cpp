@@ -13,6 +13,7 @@ namespace orchid::cli {
 namespace {
 
 struct AnalyzeArgs {
+  std::vector<std::string> ops;
   std::string document;
   std::vector<std::string> outputs;
 };
@@ -30,7 +31,7 @@ int run_analyze(const AnalyzeArgs& args) {
       return kUsage;
     }
   Problems problems;
-  auto flower = load_flower(args.document, problems);
+  auto flower = load_flower(args.document, args.ops, problems);
   if (!flower) return report(problems);
   OutputSet files;
   std::string to_stdout;
@@ -59,6 +60,7 @@ void add_analyze(CLI::App& app, int& exit_code) {
       "Example:\n  orchidc analyze samples/cutouts/mitten.json -o mitten.svg -o mitten.json");
   cmd->add_option("DOC", args->document, "the orchid document (JSON, format \"orchid/1\")")->required();
   cmd->add_option("-o,--output", args->outputs, "an output file; repeat for both")->required();
+  add_ops_option(cmd, args->ops);
   cmd->callback([args, &exit_code] { exit_code = run_analyze(*args); });
 }
 

@@ -20,6 +20,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 }
 
 struct BuildOptions {
+  std::vector<std::string> ops;
   std::string document;
   std::vector<std::string> outputs;
 };
@@ -40,7 +41,7 @@ int run_build(const BuildOptions& options) {
   }
 
   Problems problems;
-  auto flower = load_flower(options.document, problems);
+  auto flower = load_flower(options.document, options.ops, problems);
   if (!flower) return report(problems);
 
   // Every output is made and staged before any is renamed into place.
@@ -88,6 +89,7 @@ void add_build(CLI::App& app, int& exit_code) {
       "Example:\n  orchidc build samples/cutout-flower.json -o out/flower.glb -o out/flower.png");
   cmd->add_option("DOC", options->document, "the orchid document (JSON, format \"orchid/1\")")->required();
   cmd->add_option("-o,--output", options->outputs, "an output file; repeat for several formats")->required();
+  add_ops_option(cmd, options->ops);
   cmd->callback([options, &exit_code] { exit_code = run_build(*options); });
 }
 

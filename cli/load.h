@@ -2,6 +2,9 @@
 #pragma once
 
 #include <cstdio>
+#include <vector>
+
+#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
 
@@ -12,10 +15,21 @@
 
 namespace orchid::cli {
 
-inline std::optional<Flower> load_flower(const std::string& path, Problems& problems) {
+// The document, then each --ops file's operations after its own, in the order given.
+inline std::optional<Flower> load_flower(const std::string& path, const std::vector<std::string>& ops_files,
+                                         Problems& problems) {
   auto doc = read_document_file(path, problems);
-  if (!doc) return std::nullopt;
-  return build_flower(*doc, problems);
+  std::vector<Operation> extra;
+  for (const std::string& f : ops_files)
+    if (auto ops = read_ops_file(f, problems)) extra.insert(extra.end(), ops->begin(), ops->end());
+  if (!doc || !problems.empty()) return std::nullopt;
+  return build_flower(*doc, problems, {}, extra);
+}
+
+inline void add_ops_option(CLI::App* cmd, std::vector<std::string>& ops) {
+  cmd->add_option("--ops", ops,
+                  "an operations file (format \"orchid-ops/1\"); its folds and creases run after the\n"
+                  "document's; repeat for several, applied in order");
 }
 
 // Renders `scene` (written for `pov`) with POV-Ray and prints POV-Ray's warnings;

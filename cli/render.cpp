@@ -13,6 +13,7 @@ namespace orchid::cli {
 namespace {
 
 struct RenderArgs {
+  std::vector<std::string> ops;
   std::string document, output, view = "three-quarter", size = "800x600", quality = "final", scene;
   double timeout = 600;
 };
@@ -53,7 +54,7 @@ int run_render(const RenderArgs& args) {
     return kUsage;
   }
   Problems problems;
-  auto flower = load_flower(args.document, problems);
+  auto flower = load_flower(args.document, args.ops, problems);
   if (!flower) return report(problems);
   const std::string scene = write_pov(*flower, pov);
   const std::string png = render_png(scene, pov, args.timeout, problems);
@@ -82,6 +83,7 @@ void add_render(CLI::App& app, int& exit_code) {
   cmd->add_option("--quality", args->quality, "draft (hard shadows, no anti-aliasing) or final")->capture_default_str();
   cmd->add_option("--timeout", args->timeout, "seconds before POV-Ray is stopped")->capture_default_str();
   cmd->add_option("--scene", args->scene, "also write the POV-Ray scene to this file");
+  add_ops_option(cmd, args->ops);
   cmd->callback([args, &exit_code] { exit_code = run_render(*args); });
 }
 

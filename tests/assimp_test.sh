@@ -14,5 +14,5 @@ while IFS= read -r doc; do
   fi
   got=$(awk '/^Meshes:/ {print $2; exit}' "$tmp/info")
   if [ "$got" = "$want" ]; then echo "ok   $stem: $got meshes"; else echo "FAIL $stem: assimp saw $got meshes, wanted $want"; fail=1; fi
-done < <(find "$root/samples" -name '*.json' | sort)
+done < <(find "$root/samples" -name '*.json' ! -name '*.ops.json' | sort)
 exit $fail

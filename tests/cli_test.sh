@@ -71,6 +71,13 @@ expect_exit "analyze - writes JSON to standard output" 0 "$orchidc" analyze "$sa
 cmp -s "$tmp/out" "$tmp/an.json" && ok "the same JSON as the file" || bad "analyze - differs from the .json"
 expect_exit "analyze refuses other formats" 64 "$orchidc" analyze "$sample" -o "$tmp/an.png"
 
+trefoil=$root/samples/cutouts/trefoil.json ops=$root/samples/folded/trefoil.ops.json
+expect_exit "build --ops applies an operations file" 0 "$orchidc" build "$trefoil" --ops "$ops" -o "$tmp/tf.glb"
+"$orchidc" build "$trefoil" -o "$tmp/flat.glb"
+cmp -s "$tmp/tf.glb" "$tmp/flat.glb" && bad "--ops changed nothing" || ok "--ops folds the part"
+expect_exit "an operations file with a bad fold is bad data" 65 "$orchidc" check "$trefoil" --ops "$root/tests/data/bad/fold-outside.ops.json"
+grep -q "fold-outside.ops.json:[0-9]*:[0-9]*: error: component 'trefoil'" "$tmp/err" && ok "the error is placed in the operations file" || bad "ops error: $(cat "$tmp/err")"
+
 expect_exit "schema succeeds" 0 "$orchidc" schema
 python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); assert "orchid/1" in json.dumps(s)' "$tmp/out" && ok "schema is JSON about orchid/1" || bad "schema is not JSON"
 

@@ -21,7 +21,7 @@ while IFS= read -r doc; do
   else
     bad "$stem: POV-Ray exit $code: $warnings"
   fi
-done < <(find "$root/samples" -name '*.json' | sort)
+done < <(find "$root/samples" -name '*.json' ! -name '*.ops.json' | sort)
 
 # orchidc render: options, determinism, clean-up.
 mkdir -p "$tmp/t"

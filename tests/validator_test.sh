@@ -9,5 +9,5 @@ while IFS= read -r doc; do
   stem=$(basename "$doc" .json)
   "$orchidc" build "$doc" -o "$tmp/$stem.gltf" -o "$tmp/$stem.glb"
   files+=("$tmp/$stem.gltf" "$tmp/$stem.glb")
-done < <(find "$root/samples" -name '*.json' | sort)
+done < <(find "$root/samples" -name '*.json' ! -name '*.ops.json' | sort)
 "$root/scripts/validate-gltf" "${files[@]}"

@@ -332,7 +332,7 @@ FoldAnalysis analyze_folds(const std::vector<Vec2>& ring, Vec2 head) {
   // larger and shaped closer to an equilateral. The shortest edge of this triangle is the
   // significant fold axis." Reading, and beyond it: the shortest edge can cut off a
   // corner that pruning rightly removed (the mitten's), so among the edges of the eight
-  // largest, most equilateral junctions the one chosen is the edge whose smaller side
+  // largest, most equilateral junctions those chosen are the edges whose smaller side
   // stands out farthest beyond its semicircle; none that stands out means no axis here.
   if (out.axes.empty() && any_junction_before && convexity(ring) < kConvexEnough) {
     std::vector<std::pair<double, int>> ranked;
@@ -346,10 +346,15 @@ FoldAnalysis analyze_folds(const std::vector<Vec2>& ring, Vec2 head) {
     }
     std::sort(ranked.begin(), ranked.end());
     ranked.resize(std::min<std::size_t>(ranked.size(), 8));
-    double best_score = 0.5 * (1 + kSemicircleSlack);
-    std::pair<std::uint32_t, std::uint32_t> best_edge{0, 0};
-    bool found = false;
-    for (const auto& [score, t] : ranked)
+    // Every edge whose smaller side stands out beyond its semicircle is a candidate; the
+    // best are kept, one for each stretch of the ring (a U gets one axis for each arm).
+    struct Candidate {
+      double score;
+      std::pair<std::uint32_t, std::uint32_t> edge;
+      std::uint32_t s, e;  // the smaller side's ring interval
+    };
+    std::vector<Candidate> candidates;
+    for (const auto& [rank, t] : ranked)
       for (int k = 0; k < 3; ++k) {
         const auto [u, v] = edge(m, t, k);
         // The two sides are the ring from v round to u and from u round to v.
@@ -360,9 +365,18 @@ FoldAnalysis analyze_folds(const std::vector<Vec2>& ring, Vec2 head) {
         double depth = 0;
         for (std::uint32_t i = s0; i != e0; i = static_cast<std::uint32_t>((i + 1) % n))
           depth = std::max(depth, std::fabs(cross(b - a, ring[i] - a)) / len);
-        if (depth / len > best_score) best_score = depth / len, best_edge = {u, v}, found = true;
+        if (depth / len > 0.5 * (1 + kSemicircleSlack)) candidates.push_back({depth / len, {u, v}, s0, e0});
       }
-    if (found) add_axis(FoldAxis::Kind::JunctionTerminal, best_edge);
+    std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) { return x.score > y.score; });
+    std::vector<Candidate> kept;
+    for (const Candidate& c : candidates) {
+      const bool overlaps = std::any_of(kept.begin(), kept.end(), [&](const Candidate& k) {
+        return in_interval(c.s, k.s, k.e, n) || in_interval(c.e, k.s, k.e, n) || in_interval(k.s, c.s, c.e, n);
+      });
+      if (overlaps) continue;
+      kept.push_back(c);
+      add_axis(FoldAxis::Kind::JunctionTerminal, c.edge);
+    }
   }
 
   // Section 6.3, second complication, and Fig. 10: no axis at all. Reading: "the line
@@ -387,6 +401,7 @@ FoldAnalysis analyze_folds(const std::vector<Vec2>& ring, Vec2 head) {
     out.axes.push_back(axis);
     FoldableArea whole;
     whole.axis = 0;
+    whole.whole = true;
     whole.perimeter = ring;
     for (std::uint32_t t = 0; t < count; ++t) whole.triangles.push_back(t), whole.area += triangle_area(m, m.triangles[t]);
     out.areas.push_back(std::move(whole));
@@ -405,6 +420,7 @@ FoldAnalysis analyze_folds(const std::vector<Vec2>& ring, Vec2 head) {
     for (const Side side : {Side{axis.a, axis.b}, Side{axis.b, axis.a}}) {
       FoldableArea area;
       area.axis = static_cast<int>(ai);
+      area.ring_begin = side.s, area.ring_end = side.e;
       for (std::uint32_t i = side.s;; i = static_cast<std::uint32_t>((i + 1) % n)) {
         area.perimeter.push_back(ring[i]);
         if (i == side.e) break;
@@ -434,6 +450,10 @@ FoldAnalysis analyze_folds(const std::vector<Vec2>& ring, Vec2 head) {
     }
   }
   return out;
+}
+
+bool area_holds_ring_vertex(const FoldableArea& area, std::uint32_t i, std::size_t n) {
+  return area.whole || in_interval(i, area.ring_begin, area.ring_end, n);
 }
 
 int pick_area(const FoldAnalysis& analysis, Vec2 p) {

@@ -41,7 +41,12 @@ struct FoldableArea {
   double area = 0;
   std::vector<std::uint32_t> triangles;  // indices into the boundary-only mesh
   std::vector<Vec2> perimeter;     // the polygon: the silhouette walk, closed by the axis
+  bool whole = false;              // the whole part (the default axis's one area)
+  std::uint32_t ring_begin = 0, ring_end = 0;  // else: the ring vertices from begin round to end
 };
+
+// Whether ring vertex i lies in the stretch of the ring an area's silhouette walk takes.
+bool area_holds_ring_vertex(const FoldableArea& area, std::uint32_t i, std::size_t ring_size);
 
 struct FoldAnalysis {
   FlatMesh mesh;                         // the boundary-only triangulation of the ring

@@ -62,12 +62,47 @@ struct Component {
   std::size_t offset = 0;  // of the component's object
 };
 
+enum class FoldLaw {
+  Linear,     // Eq. 1 of the sculpture paper: each vertex turns by angle * d / dmax
+  Isometric,  // a cylindrical bend with the same angles, keeping lengths along the sheet
+};
+
+// A fold or crease (DESIGN.md section 3). Coordinates are those of the sketch as drawn.
+// Each remembers its file (the document or an --ops file) and places, for messages.
+struct Operation {
+  enum class Kind { Fold, Crease } kind = Kind::Fold;
+  std::shared_ptr<const SourceFile> source;
+  std::size_t offset = 0;
+  std::string component;
+  std::size_t component_offset = 0;
+  // fold
+  Vec2 at;
+  std::size_t at_offset = 0;
+  std::optional<double> angle;  // degrees, positive toward the viewer (also crease)
+  std::size_t angle_offset = 0;
+  std::optional<Vec2> drag;     // instead of angle: a drag of `at` across the axis (section 7.2)
+  std::size_t drag_offset = 0;
+  double arc = 0.5;             // 0.5 gives Eq. 1; lower folds later, higher rounder (section 6.5)
+  double rigidity = 0;          // 0 gives Eq. 1; 1 turns every vertex by the angle (cardboard)
+  FoldLaw law = FoldLaw::Linear;
+  // crease
+  std::vector<Vec2> line;
+  std::size_t line_offset = 0;
+  Vec2 side;
+  std::size_t side_offset = 0;
+
+  void problem(Problems& problems, std::size_t at_byte, std::string message) const {
+    problems.at(*source, at_byte, component, std::move(message));
+  }
+};
+
 struct Document {
   std::shared_ptr<const SourceFile> source;  // the file it was read from, for messages
   std::string name;
   Units units = Units::Millimetres;
   Vec2 head{0, 0};
   std::vector<Component> components;
+  std::vector<Operation> operations;  // the document's own; --ops files come after
 
   // A BadInput problem at a byte offset of the document's file.
   void problem(Problems& problems, std::size_t offset, const std::string& component, std::string message) const {

@@ -79,10 +79,11 @@ std::string quoted_list(const std::vector<std::string>& names) {
 
 class Reader {
  public:
-  Reader(const SourceFile& source, Problems& problems, ReadLimits limits)
-      : source_(source), problems_(problems), limits_(limits) {}
+  Reader(std::shared_ptr<const SourceFile> source, Problems& problems, ReadLimits limits)
+      : shared_(std::move(source)), source_(*shared_), problems_(problems), limits_(limits) {}
 
   std::optional<Document> document(const JsonValue& root);
+  std::optional<std::vector<Operation>> ops_file(const JsonValue& root);
 
  private:
   // The keys of one object: take() each known one, then finish() reports the rest.
@@ -210,7 +211,10 @@ class Reader {
 
   std::optional<Material> material(const JsonValue& v);
   std::optional<Component> component(const JsonValue& v, std::size_t index);
+  std::optional<Operation> operation(const JsonValue& v, std::size_t index);
+  std::vector<Operation> operations(const JsonValue& v);
 
+  std::shared_ptr<const SourceFile> shared_;
   const SourceFile& source_;
   Problems& problems_;
   ReadLimits limits_;
@@ -323,6 +327,124 @@ std::optional<Component> Reader::component(const JsonValue& v, std::size_t index
   return ok ? std::optional<Component>(std::move(c)) : std::nullopt;
 }
 
+std::optional<Operation> Reader::operation(const JsonValue& v, std::size_t index) {
+  component_.clear();
+  if (!expect(v, JsonValue::Type::Object, "an operation")) return std::nullopt;
+  if (v.members.size() != 1) {
+    error(v.offset, "an operation is an object with one key: \"fold\", \"crease\", \"rotate\" or \"mirror\"");
+    return std::nullopt;
+  }
+  const JsonMember& m = v.members[0];
+  const std::size_t before = problems_.size();
+  Operation op;
+  op.source = shared_;
+  op.offset = v.offset;
+  if (m.key == "rotate" || m.key == "mirror") {
+    not_yet(&m.value, "a \"" + m.key + "\" operation (posing about the head)");
+    return std::nullopt;
+  }
+  if (m.key != "fold" && m.key != "crease") {
+    error(m.key_offset, "unknown operation \"" + m.key + "\" (expected \"fold\", \"crease\", \"rotate\" or \"mirror\")");
+    return std::nullopt;
+  }
+  op.kind = m.key == "fold" ? Operation::Kind::Fold : Operation::Kind::Crease;
+  const JsonValue& body = m.value;
+  if (!expect(body, JsonValue::Type::Object, "\"" + m.key + "\"")) return std::nullopt;
+  Keys keys(*this, body, "a " + m.key,
+            op.kind == Operation::Kind::Fold
+                ? std::vector<std::string>{"component", "at", "angle", "drag", "arc", "rigidity", "law"}
+                : std::vector<std::string>{"component", "line", "side", "angle"});
+  if (const JsonValue* c = keys.take("component")) {
+    if (expect(*c, JsonValue::Type::String, "\"component\"")) op.component = c->string, op.component_offset = c->offset;
+  } else {
+    error(body.offset, "operation " + std::to_string(index) + " needs the \"component\" it applies to");
+  }
+  component_ = op.component;
+  auto fraction = [&](const char* key, double& out) {
+    if (const JsonValue* x = keys.take(key))
+      if (auto f = number(*x, std::string("\"") + key + "\"")) {
+        if (*f >= 0 && *f <= 1) out = *f;
+        else error(x->offset, std::string("\"") + key + "\" must be from 0 to 1");
+      }
+  };
+  if (const JsonValue* a = keys.take("angle")) {
+    op.angle_offset = a->offset;
+    if (auto deg = number(*a, "\"angle\"")) {
+      if (std::fabs(*deg) <= 360) op.angle = *deg;
+      else error(a->offset, "\"angle\" must be between -360 and 360 degrees");
+    }
+  }
+  if (op.kind == Operation::Kind::Fold) {
+    if (const JsonValue* at = keys.take("at")) {
+      op.at_offset = at->offset;
+      if (auto p = point(*at, "\"at\"")) op.at = *p;
+    } else {
+      error(body.offset, "a fold needs \"at\", the point to pick the foldable area by");
+    }
+    if (const JsonValue* d = keys.take("drag")) {
+      op.drag_offset = d->offset;
+      if (auto p = point(*d, "\"drag\"")) op.drag = *p;
+    }
+    if (op.angle.has_value() == op.drag.has_value() && problems_.size() == before)
+      error(body.offset, "a fold needs either \"angle\" or \"drag\" (not both)");
+    fraction("arc", op.arc);
+    fraction("rigidity", op.rigidity);
+    if (const JsonValue* law = keys.take("law")) {
+      if (expect(*law, JsonValue::Type::String, "\"law\"")) {
+        if (law->string == "linear") op.law = FoldLaw::Linear;
+        else if (law->string == "isometric") op.law = FoldLaw::Isometric;
+        else error(law->offset, "\"law\" must be \"linear\" or \"isometric\", not \"" + law->string + "\"");
+      }
+    }
+  } else {
+    if (const JsonValue* line = keys.take("line")) {
+      op.line_offset = line->offset;
+      if (auto s = stroke(*line, "line")) {
+        op.line = s->points;
+        if (op.line.size() > 2) error(line->offset, "a curved crease (a \"line\" of more than 2 points) is not supported by this version of orchidc yet");
+        else if (op.line.size() < 2 || op.line[0] == op.line[1]) error(line->offset, "a crease \"line\" needs 2 distinct points");
+      }
+    } else {
+      error(body.offset, "a crease needs a \"line\"");
+    }
+    if (const JsonValue* side = keys.take("side")) {
+      op.side_offset = side->offset;
+      if (auto p = point(*side, "\"side\"")) op.side = *p;
+    } else {
+      error(body.offset, "a crease needs a \"side\", a point on the part to lift");
+    }
+    if (!op.angle && problems_.size() == before) error(body.offset, "a crease needs an \"angle\"");
+  }
+  keys.finish();
+  component_.clear();
+  if (problems_.size() != before) return std::nullopt;
+  return op;
+}
+
+std::vector<Operation> Reader::operations(const JsonValue& v) {
+  std::vector<Operation> out;
+  if (!expect(v, JsonValue::Type::Array, "\"operations\"")) return out;
+  for (std::size_t i = 0; i < v.items.size(); ++i)
+    if (auto op = operation(v.items[i], i)) out.push_back(std::move(*op));
+  return out;
+}
+
+std::optional<std::vector<Operation>> Reader::ops_file(const JsonValue& root) {
+  if (!expect(root, JsonValue::Type::Object, "an operations file")) return std::nullopt;
+  Keys keys(*this, root, "an operations file", {"format", "operations"});
+  const std::size_t before = problems_.size();
+  const JsonValue* format = keys.take("format");
+  if (!format) error(root.offset, "an operations file needs \"format\": \"orchid-ops/1\"");
+  else if (expect(*format, JsonValue::Type::String, "\"format\"") && format->string != "orchid-ops/1")
+    error(format->offset, "unsupported format \"" + format->string + "\" (an operations file is \"orchid-ops/1\")");
+  std::vector<Operation> ops;
+  if (const JsonValue* list = keys.take("operations")) ops = operations(*list);
+  else error(root.offset, "an operations file needs \"operations\"");
+  keys.finish();
+  if (problems_.size() != before) return std::nullopt;
+  return ops;
+}
+
 std::optional<Document> Reader::document(const JsonValue& root) {
   if (!expect(root, JsonValue::Type::Object, "an orchid document")) return std::nullopt;
   Keys keys(*this, root, "the document", {"format", "name", "units", "head", "components", "operations"});
@@ -395,10 +517,7 @@ std::optional<Document> Reader::document(const JsonValue& root) {
     error(root.offset, "the document needs \"components\"");
   }
 
-  if (const JsonValue* operations = keys.take("operations")) {
-    if (expect(*operations, JsonValue::Type::Array, "\"operations\""))
-      for (const JsonValue& op : operations->items) not_yet(&op, "an operation (fold, crease, rotate, mirror)");
-  }
+  if (const JsonValue* list = keys.take("operations")) doc.operations = operations(*list);
 
   keys.finish();
   if (problems_.size() != before) return std::nullopt;
@@ -410,9 +529,18 @@ std::optional<Document> Reader::document(const JsonValue& root) {
 std::optional<Document> read_document(const SourceFile& source, Problems& problems, ReadLimits limits) {
   auto root = parse_json(source, problems);
   if (!root) return std::nullopt;
-  auto doc = Reader(source, problems, limits).document(*root);
-  if (doc) doc->source = std::make_shared<const SourceFile>(source);
+  auto shared = std::make_shared<const SourceFile>(source);
+  auto doc = Reader(shared, problems, limits).document(*root);
+  if (doc) doc->source = shared;
   return doc;
+}
+
+std::optional<std::vector<Operation>> read_ops_file(const std::string& path, Problems& problems, ReadLimits limits) {
+  auto source = load_source(path, limits.max_file_bytes, problems);
+  if (!source) return std::nullopt;
+  auto root = parse_json(*source, problems);
+  if (!root) return std::nullopt;
+  return Reader(std::make_shared<const SourceFile>(std::move(*source)), problems, limits).ops_file(*root);
 }
 
 std::optional<Document> read_document_file(const std::string& path, Problems& problems, ReadLimits limits) {

@@ -28,4 +28,8 @@ std::optional<Document> read_document(const SourceFile& source, Problems& proble
 // load_source and read_document.
 std::optional<Document> read_document_file(const std::string& path, Problems& problems, ReadLimits limits = {});
 
+// An operations file, {"format": "orchid-ops/1", "operations": [...]} (the --ops of the
+// commands). Its operations run after the document's, in the order given.
+std::optional<std::vector<Operation>> read_ops_file(const std::string& path, Problems& problems, ReadLimits limits = {});
+
 }  // namespace orchid

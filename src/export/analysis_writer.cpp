@@ -67,6 +67,18 @@ std::string write_analysis_json(const Flower& flower) {
       area["triangles"] = a.areas[i].triangles.size();
       c["foldable_areas"].push_back(area);
     }
+    // What each fold or crease did, and the worst edge stretch that fold alone gives the
+    // sheet under each law (section 9: Eq. 1 stretches beyond 90 degrees).
+    c["folds"] = nlohmann::ordered_json::array();
+    for (const FoldRecord& f : part.folds) {
+      nlohmann::ordered_json fold;
+      fold["operation"] = f.operation;
+      fold["kind"] = f.crease ? "crease" : "fold";
+      fold["area"] = f.area;
+      fold["angle"] = rounded(f.angle_degrees);
+      fold["stretch"] = {{"linear", rounded(f.stretch_linear)}, {"isometric", rounded(f.stretch_isometric)}};
+      c["folds"].push_back(fold);
+    }
     c["mesh"] = {{"vertices", part.mesh.positions.size()}, {"triangles", part.mesh.triangles.size()}};
     doc["components"].push_back(c);
   }

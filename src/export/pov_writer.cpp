@@ -122,7 +122,7 @@ std::string write_pov(const Flower& flower, const PovOptions& options) {
 
   // Key light above, left and in front; its shadows show folds and layers.
   const Vec3 key = cam.center + Vec3{-2, 3, 4} * r;
-  o.text("light_source {\n  ").point(key).text("\n  color rgb 0.72\n");
+  o.text("light_source {\n  ").point(key).text("\n  color rgb 0.85\n");
   if (options.quality == Quality::Final && !options.bare) {
     // A soft key light; no jitter, so renders stay deterministic.
     o.text("  area_light <").num(r * 0.8).text(", 0, 0>, <0, ").num(r * 0.8).text(", 0>, 5, 5\n  adaptive 1\n  circular\n  orient\n");
@@ -130,7 +130,7 @@ std::string write_pov(const Flower& flower, const PovOptions& options) {
   o.text("}\n");
   if (!options.bare) {
     // Fill from the right, and a light from behind that shows through the thin parts.
-    o.text("light_source { ").point(cam.center + Vec3{3, 1, 3} * r).text(" color rgb 0.22 shadowless }\n");
+    o.text("light_source { ").point(cam.center + Vec3{3, 1, 3} * r).text(" color rgb 0.12 shadowless }\n");
     o.text("light_source { ").point(cam.center + Vec3{1, 2, -4} * r).text(" color rgb 0.25 shadowless }\n");
   }
   o.text("\n");

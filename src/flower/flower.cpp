@@ -11,6 +11,7 @@
 #include "cutout/lattice.h"
 #include "geometry/polyline.h"
 #include "preprocess/outline.h"
+#include "sculpt/fold.h"
 #include "sculpt/snap.h"
 
 namespace orchid {
@@ -53,7 +54,190 @@ Mesh3 lay_flat(const FlatMesh& flat, double z) {
   return mesh;
 }
 
-std::optional<Part> build_part(const Document& doc, const Component& c, Problems& problems, const BuildLimits& limits) {
+struct PlannedFold {
+  std::size_t op_index;
+  const Operation* op;
+  FoldSpec spec;
+  std::vector<char> moving;
+  int area;
+  int depth;  // ancestors of the area: children fold first
+};
+
+double worst_stretch(const FlatMesh& flat, const std::vector<Vec3>& positions) {
+  double worst = 0;
+  for (const Triangle& t : flat.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+      const double flat_len = distance(flat.vertices[a], flat.vertices[b]);
+      if (flat_len > 0) worst = std::max(worst, std::fabs(length(positions[b] - positions[a]) / flat_len - 1));
+    }
+  return worst;
+}
+
+// Which vertices of the level-of-detail mesh an area holds: ring vertices by their
+// place on the ring, interior ones by point in polygon against the area's perimeter
+// (DESIGN.md section 1).
+std::vector<char> vertices_in(const FlatMesh& flat, const FoldableArea& area) {
+  std::vector<char> in(flat.vertices.size(), 0);
+  for (std::size_t i = 0; i < flat.vertices.size(); ++i)
+    in[i] = i < flat.boundary_count ? area_holds_ring_vertex(area, static_cast<std::uint32_t>(i), flat.boundary_count)
+                                    : (area.whole || point_in_ring(area.perimeter, flat.vertices[i]));
+  return in;
+}
+
+// A crease (section 9, the user study's first request): the straight line must cut the
+// outline in two; the piece holding `side` is a new foldable area about a crease axis.
+bool plan_crease(const Operation& op, Part& part, Problems& problems, int& area_index) {
+  const std::vector<Vec2>& ring = part.analysis.mesh.vertices;
+  const std::size_t n = ring.size();
+  const Vec2 a = op.line[0], b = op.line[1];
+  struct Hit { std::size_t edge; double t; Vec2 p; };
+  std::vector<Hit> hits;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 p = ring[i], q = ring[(i + 1) % n];
+    const double den = cross(b - a, q - p);
+    if (den == 0) continue;
+    const double t = cross(p - a, q - p) / den, u = cross(p - a, b - a) / den;
+    if (t >= 0 && t <= 1 && u >= 0 && u < 1) hits.push_back({i, t, p + (q - p) * u});
+  }
+  if (hits.size() != 2) {
+    op.problem(problems, op.line_offset,
+               "the crease does not cut the outline in two (it crosses the outline " + std::to_string(hits.size()) +
+                   " times; draw it from outside the part, across, to outside again)");
+    return false;
+  }
+  if (!point_in_ring(ring, op.side)) {
+    op.problem(problems, op.side_offset, "the \"side\" to lift is outside the outline");
+    return false;
+  }
+  if (std::fabs(cross(b - a, op.side - a)) <= 1e-9 * length(b - a) * length(b - a)) {
+    op.problem(problems, op.side_offset, "the \"side\" to lift lies on the crease line");
+    return false;
+  }
+  // The two pieces: from one hit round the ring to the other, closed by the crease.
+  FoldAxis axis;
+  axis.kind = FoldAxis::Kind::Crease;
+  axis.from = hits[0].p, axis.to = hits[1].p;
+  part.analysis.axes.push_back(axis);
+  const int axis_index = static_cast<int>(part.analysis.axes.size() - 1);
+  for (int side = 0; side < 2; ++side) {
+    const Hit& h0 = hits[side], h1 = hits[1 - side];
+    FoldableArea area;
+    area.axis = axis_index;
+    area.ring_begin = static_cast<std::uint32_t>((h0.edge + 1) % n);
+    area.ring_end = static_cast<std::uint32_t>(h1.edge);
+    area.perimeter.push_back(h0.p);
+    for (std::size_t i = (h0.edge + 1) % n;; i = (i + 1) % n) {
+      area.perimeter.push_back(ring[i]);
+      if (i == h1.edge) break;
+    }
+    area.perimeter.push_back(h1.p);
+    area.area = signed_area(area.perimeter);
+    part.analysis.areas.push_back(std::move(area));
+    if (point_in_ring(part.analysis.areas.back().perimeter, op.side)) area_index = static_cast<int>(part.analysis.areas.size() - 1);
+  }
+  return area_index >= 0;
+}
+
+bool apply_operations(const std::vector<std::pair<std::size_t, const Operation*>>& ops, Part& part, double plane_z,
+                      Problems& problems) {
+  std::vector<PlannedFold> plan;
+  const std::vector<Vec2>& ring = part.analysis.mesh.vertices;
+  bool ok = true;
+  for (const auto& [index, op] : ops) {
+    PlannedFold f{index, op, {}, {}, -1, 0};
+    if (op->kind == Operation::Kind::Fold) {
+      if (!point_in_ring(ring, op->at)) {
+        char where[96];
+        std::snprintf(where, sizeof where, "(%.6g, %.6g)", op->at.x, op->at.y);
+        op->problem(problems, op->at_offset, std::string("\"at\" ") + where + " is outside the outline of '" + part.id + "'");
+        ok = false;
+        continue;
+      }
+      f.area = pick_area(part.analysis, op->at);
+      if (f.area < 0) {
+        op->problem(problems, op->at_offset, "no foldable area holds \"at\" (it is on an axis)");
+        ok = false;
+        continue;
+      }
+    } else if (!plan_crease(*op, part, problems, f.area)) {
+      ok = false;
+      continue;
+    }
+    const FoldableArea& area = part.analysis.areas[static_cast<std::size_t>(f.area)];
+    const FoldAxis& axis = part.analysis.axes[static_cast<std::size_t>(area.axis)];
+    Vec2 dir = axis.to - axis.from;
+    dir = dir * (1 / length(dir));
+    f.spec.origin = axis.from;
+    f.spec.direction = dir;
+    f.spec.normal = {-dir.y, dir.x};
+    // The side that moves is the one the picked point (or the crease's side) is on.
+    const Vec2 pick = op->kind == Operation::Kind::Fold ? op->at : op->side;
+    if (dot(pick - axis.from, f.spec.normal) < 0) f.spec.normal = f.spec.normal * -1;
+    f.spec.plane_z = plane_z;
+    f.spec.law = op->law;
+    // A crease is a hinge: the paper turns about it as a whole (rigidity 1).
+    f.spec.arc = op->kind == Operation::Kind::Fold ? op->arc : 0.5;
+    f.spec.rigidity = op->kind == Operation::Kind::Fold ? op->rigidity : 1.0;
+    f.moving = vertices_in(part.flat, area);
+    if (op->angle) {
+      f.spec.angle = *op->angle * M_PI / 180;
+    } else {
+      double dmax = 0;
+      for (std::size_t i = 0; i < f.moving.size(); ++i)
+        if (f.moving[i]) dmax = std::max(dmax, std::fabs(dot(part.flat.vertices[i] - f.spec.origin, f.spec.normal)));
+      f.spec.angle = angle_from_drag(f.spec, op->at, *op->drag, dmax);
+      if (f.spec.angle < 0) {
+        op->problem(problems, op->drag_offset, "a drag away from the fold axis cannot fold the area: drag toward it");
+        ok = false;
+        continue;
+      }
+    }
+    for (int p = area.parent; p >= 0; p = part.analysis.areas[static_cast<std::size_t>(p)].parent) ++f.depth;
+    plan.push_back(std::move(f));
+  }
+  if (!ok) return false;
+  // Children before parents (a parent's fold then carries its folded children along);
+  // creases, whose areas nest in no one's, after the folds; otherwise in order.
+  std::stable_sort(plan.begin(), plan.end(), [](const PlannedFold& x, const PlannedFold& y) {
+    const bool cx = x.op->kind == Operation::Kind::Crease, cy = y.op->kind == Operation::Kind::Crease;
+    if (cx != cy) return cy;
+    return x.depth > y.depth;
+  });
+  std::vector<Vec3> flat3;
+  for (Vec2 p : part.flat.vertices) flat3.push_back({p.x, p.y, plane_z});
+  for (const PlannedFold& f : plan) {
+    apply_fold(f.spec, part.flat.vertices, f.moving, part.mesh.positions);
+    FoldRecord record;
+    record.operation = f.op_index;
+    record.crease = f.op->kind == Operation::Kind::Crease;
+    record.area = f.area;
+    record.angle_degrees = f.spec.angle * 180 / M_PI;
+    for (FoldLaw law : {FoldLaw::Linear, FoldLaw::Isometric}) {
+      FoldSpec alone = f.spec;
+      alone.law = law;
+      std::vector<Vec3> once = flat3;
+      apply_fold(alone, part.flat.vertices, f.moving, once);
+      (law == FoldLaw::Linear ? record.stretch_linear : record.stretch_isometric) = worst_stretch(part.flat, once);
+    }
+    part.folds.push_back(record);
+  }
+  return true;
+}
+
+// Vertex normals of a folded surface: area-weighted face normals (the faces are
+// counter-clockwise seen from +z in the flat layout, so they face the viewer there).
+void recompute_normals(Mesh3& mesh) {
+  std::vector<Vec3> sum(mesh.positions.size(), Vec3{0, 0, 0});
+  for (const Triangle& t : mesh.triangles) {
+    const Vec3 n = cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]);
+    for (std::uint32_t i : t) sum[i] = sum[i] + n;
+  }
+  for (std::size_t i = 0; i < sum.size(); ++i) mesh.normals[i] = normalized(sum[i]);
+}
+
+std::optional<Part> build_part(const Document& doc, const Component& c, Problems& problems, const BuildLimits& limits,
+                               const std::vector<std::pair<std::size_t, const Operation*>>& ops) {
   auto fail = [&](std::size_t offset, std::string message) {
     doc.problem(problems, offset, c.id, std::move(message));
     return std::nullopt;
@@ -106,7 +290,12 @@ std::optional<Part> build_part(const Document& doc, const Component& c, Problems
   if (!c.material.color_given) part.material.color = default_color(c.kind);
   part.flat = build_cutout_surface(outline.ring, outline.spacing);
   part.analysis = analyze_folds(outline.ring, doc.head);
-  part.mesh = lay_flat(part.flat, c.layer * kLayerGapMetres / metres_per_unit(doc.units));
+  const double plane_z = c.layer * kLayerGapMetres / metres_per_unit(doc.units);
+  part.mesh = lay_flat(part.flat, plane_z);
+  if (!ops.empty()) {
+    if (!apply_operations(ops, part, plane_z, problems)) return std::nullopt;
+    recompute_normals(part.mesh);
+  }
   if (c.snap) {
     const Vec2 t = snap_translation(outline.ring, doc.head);
     for (Vec3& p : part.mesh.positions) p = {p.x + t.x, p.y + t.y, p.z};
@@ -116,14 +305,33 @@ std::optional<Part> build_part(const Document& doc, const Component& c, Problems
 
 }  // namespace
 
-std::optional<Flower> build_flower(const Document& doc, Problems& problems, BuildLimits limits) {
+std::optional<Flower> build_flower(const Document& doc, Problems& problems, BuildLimits limits,
+                                   const std::vector<Operation>& extra) {
   Flower flower;
   flower.name = doc.name;
   flower.units = doc.units;
   flower.head = doc.head;
   bool ok = true;
+  // Every operation names a component of the document.
+  std::vector<const Operation*> all;
+  for (const Operation& op : doc.operations) all.push_back(&op);
+  for (const Operation& op : extra) all.push_back(&op);
+  for (const Operation* op : all) {
+    const bool known = std::any_of(doc.components.begin(), doc.components.end(),
+                                   [&](const Component& c) { return c.id == op->component; });
+    if (!known) {
+      std::string ids;
+      for (const Component& c : doc.components) ids += (ids.empty() ? "'" : ", '") + c.id + "'";
+      op->problem(problems, op->component_offset, "no component '" + op->component + "' in the document (it has " + ids + ")");
+      ok = false;
+    }
+  }
+  if (!ok) return std::nullopt;
   for (const Component& c : doc.components) {
-    auto part = build_part(doc, c, problems, limits);
+    std::vector<std::pair<std::size_t, const Operation*>> ops;
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (all[i]->component == c.id) ops.push_back({i, all[i]});
+    auto part = build_part(doc, c, problems, limits, ops);
     if (!part) {
       ok = false;
       continue;

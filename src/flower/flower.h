@@ -13,6 +13,16 @@
 
 namespace orchid {
 
+// What a fold or crease did, for the analysis: which area, by how much, and the worst
+// edge stretch that fold alone gives the sheet under each law (section 9).
+struct FoldRecord {
+  std::size_t operation = 0;  // its index among all the flower's operations
+  bool crease = false;
+  int area = -1;              // index into the part's analysis.areas
+  double angle_degrees = 0;
+  double stretch_linear = 0, stretch_isometric = 0;  // max |3D edge / flat edge - 1|
+};
+
 struct Part {
   std::string id;
   ComponentKind kind = ComponentKind::Cutout;
@@ -21,6 +31,7 @@ struct Part {
   FlatMesh flat;          // the flat layout in canvas coordinates, as cut
   FoldAnalysis analysis;  // where it would fold, on the boundary-only triangulation
   Mesh3 mesh;             // the posed surface, in document units
+  std::vector<FoldRecord> folds;
 };
 
 struct Flower {
@@ -39,8 +50,11 @@ struct BuildLimits {
   double max_surface_points = 4e6;   // interior lattice points of one component
 };
 
-// Builds every component. Problems (an outline that cannot be paper, a detail so fine
-// the mesh would be absurd) are placed at the component's strokes; nullopt if any.
-std::optional<Flower> build_flower(const Document& doc, Problems& problems, BuildLimits limits = {});
+// Builds every component and applies the operations: the document's, then `extra` (the
+// --ops files'), folds of child areas before their parents'. Problems (an outline that
+// cannot be paper, a detail so fine the mesh would be absurd, an operation on no
+// component or outside it) are placed where they stand; nullopt if any.
+std::optional<Flower> build_flower(const Document& doc, Problems& problems, BuildLimits limits = {},
+                                   const std::vector<Operation>& extra = {});
 
 }  // namespace orchid

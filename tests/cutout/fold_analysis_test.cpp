@@ -122,6 +122,18 @@ TEST(FoldAxes, FindsTheNeckOfAnSShape) {
   EXPECT_TRUE(neck);
 }
 
+TEST(FoldAxes, GivesEachArmOfAUAnAxisAtTheInnerCorner) {
+  // Section 6.3's U: concavities but, after pruning, no junction.
+  const std::vector<Vec2> u{{-10, -10}, {10, -10}, {10, 10}, {5, 10}, {5, -5}, {-5, -5}, {-5, 10}, {-10, 10}};
+  const FoldAnalysis a = analyze(u, 0.6);
+  ASSERT_EQ(a.axes.size(), 2u);
+  for (const FoldAxis& axis : a.axes) {
+    const bool at_inner_corner = distance(axis.from, {-5, -5}) < 1e-9 || distance(axis.to, {-5, -5}) < 1e-9 ||
+                                 distance(axis.from, {5, -5}) < 1e-9 || distance(axis.to, {5, -5}) < 1e-9;
+    EXPECT_TRUE(at_inner_corner);
+  }
+}
+
 TEST(FoldableAreas, SplitTheSheetInTwoAtEachAxis) {
   const FoldAnalysis a = analyze(polar(120, [](double t) { return 12 + 8 * std::cos(3 * t); }), 1.0);
   ASSERT_EQ(a.areas.size(), 2 * a.axes.size());

@@ -103,3 +103,101 @@ TEST(BuildFlower, RefusesAZeroAreaOutline) {
 
 }  // namespace
 }  // namespace orchid
+
+namespace orchid {
+namespace {
+
+// A body, a neck, a lobe, a narrower neck and a small lobe: two nested foldable areas.
+const char* kLobes = R"({"format": "orchid/1", "components": [
+  {"id": "t", "kind": "cutout", "detail": 0.8, "snap": false,
+   "outline": [[-20,-10],[0,-10],[0,-1.5],[4,-1.5],[4,-4],[14,-4],[14,-1],[18,-1],[18,-2.5],[23,-2.5],
+               [23,2.5],[18,2.5],[18,1],[14,1],[14,4],[4,4],[4,1.5],[0,1.5],[0,10],[-20,10]]}],
+ "operations": [)";
+
+std::optional<Flower> with_ops(const std::string& ops, Problems& problems) {
+  return build(std::string(kLobes) + ops + "]}", problems);
+}
+
+Problem only(const std::string& ops) {
+  Problems problems;
+  EXPECT_FALSE(with_ops(ops, problems).has_value());
+  EXPECT_EQ(problems.size(), 1u);
+  for (const Problem& p : problems.list()) std::cerr << format_problem(p) << "\n";
+  return problems.empty() ? Problem{} : problems.list()[0];
+}
+
+TEST(Operations, RefuseAnUnknownComponentAtItsPlace) {
+  const Problem p = only(R"({"fold": {"component": "x", "at": [15, 0], "angle": 30}})");
+  EXPECT_NE(p.message.find("no component 'x'"), std::string::npos);
+  EXPECT_EQ(p.line, 5u);
+}
+
+TEST(Operations, RefuseAnAtOutsideTheOutline) {
+  EXPECT_NE(only(R"({"fold": {"component": "t", "at": [50, 0], "angle": 30}})").message.find("outside the outline"),
+            std::string::npos);
+}
+
+TEST(Operations, RefuseACreaseThatDoesNotCutThePartInTwo) {
+  EXPECT_NE(only(R"({"crease": {"component": "t", "line": [[16, -0.5], [16, 0.5]], "side": [20, 0], "angle": 30}})")
+                .message.find("does not cut the outline in two"),
+            std::string::npos);
+  EXPECT_NE(only(R"({"crease": {"component": "t", "line": [[16, -9], [16, 9]], "side": [40, 0], "angle": 30}})")
+                .message.find("outside the outline"),
+            std::string::npos);
+}
+
+TEST(Operations, RefuseAnAngleThatIsNotAFiniteNumberOrADragAway) {
+  Problems problems;
+  EXPECT_FALSE(read_document(SourceFile("f.json", std::string(kLobes) + R"({"fold": {"component": "t", "at": [15, 0], "angle": "x"}}]})"), problems));
+  EXPECT_NE(problems.list().at(0).message.find("must be a number"), std::string::npos);
+  EXPECT_NE(only(R"({"fold": {"component": "t", "at": [20, 0], "drag": [5, 0]}})").message.find("drag toward"),
+            std::string::npos);
+}
+
+TEST(Operations, FoldTheSmallestAreaUnderThePointAndLeaveTheRestFlat) {
+  Problems problems;
+  auto flower = with_ops(R"({"fold": {"component": "t", "at": [20, 0], "angle": 60}})", problems);
+  ASSERT_TRUE(flower) << format_problem(problems.list().at(0));
+  const Part& part = flower->parts[0];
+  ASSERT_EQ(part.folds.size(), 1u);
+  const double plane = kLayerGapMetres / 0.001 * default_layer(ComponentKind::Cutout);
+  double lifted = 0;
+  for (std::size_t i = 0; i < part.flat.vertices.size(); ++i) {
+    const Vec2 p = part.flat.vertices[i];
+    if (p.x < 13.9) {
+      EXPECT_EQ(part.mesh.positions[i], (Vec3{p.x, p.y, plane}));  // the fixed side never moves
+    }
+    if (p.x > 15) lifted = std::max(lifted, part.mesh.positions[i].z - plane);
+  }
+  EXPECT_GT(lifted, 3);  // the small lobe lifts toward the viewer
+  EXPECT_GT(part.folds[0].stretch_linear, part.folds[0].stretch_isometric);
+}
+
+TEST(Operations, FoldChildrenBeforeParentsWhateverTheirOrder) {
+  Problems p1, p2;
+  const std::string parent = R"({"fold": {"component": "t", "at": [9, 0], "angle": 30}})";
+  const std::string child = R"({"fold": {"component": "t", "at": [20, 0], "angle": 45}})";
+  auto a = with_ops(parent + "," + child, p1), b = with_ops(child + "," + parent, p2);
+  ASSERT_TRUE(a && b);
+  const Part& part = a->parts[0];
+  ASSERT_EQ(part.folds.size(), 2u);
+  EXPECT_EQ(part.analysis.areas[static_cast<std::size_t>(part.folds[0].area)].parent, part.folds[1].area);  // child first
+  for (std::size_t i = 0; i < a->parts[0].mesh.positions.size(); ++i)
+    EXPECT_NEAR(length(a->parts[0].mesh.positions[i] - b->parts[0].mesh.positions[i]), 0, 1e-12);
+}
+
+TEST(Operations, CreaseLiftsTheSideAsAHinge) {
+  Problems problems;
+  auto flower = with_ops(R"({"crease": {"component": "t", "line": [[16, -9], [16, 9]], "side": [20, 0], "angle": 90}})", problems);
+  ASSERT_TRUE(flower) << format_problem(problems.list().at(0));
+  const Part& part = flower->parts[0];
+  ASSERT_EQ(part.analysis.axes.back().kind, FoldAxis::Kind::Crease);
+  for (std::size_t i = 0; i < part.flat.vertices.size(); ++i)
+    if (part.flat.vertices[i].x > 16.5) {
+      // A 90-degree hinge stands the piece up: x is back on the crease line.
+      EXPECT_NEAR(part.mesh.positions[i].x, 16, 1e-9);
+    }
+}
+
+}  // namespace
+}  // namespace orchid

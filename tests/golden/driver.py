@@ -6,8 +6,9 @@ Cases:
   golden/cutouts/<stem>-expected.gltf   orchidc build samples/cutouts/<stem>.json -o X.gltf
   golden/errors/<stem>-expected.txt     orchidc check tests/data/bad/<stem>.json: the exit
                                         code and every line it prints, exactly
-  golden/analysis/<stem>-expected.json  orchidc analyze samples/cutouts/<stem>.json -o X.json, exactly
-  golden/analysis/<stem>-expected.svg   orchidc analyze samples/cutouts/<stem>.json -o X.svg, exactly
+  golden/folded/<stem>-expected.gltf    orchidc build samples/folded/<stem>.json -o X.gltf
+  golden/analysis/<stem>-expected.json  orchidc analyze samples/{cutouts,folded}/<stem>.json -o X.json, exactly
+  golden/analysis/<stem>-expected.svg   orchidc analyze samples/{cutouts,folded}/<stem>.json -o X.svg, exactly
   golden/renders/<stem>-expected.png    orchidc render SAMPLE --size 320x240 (three-quarter,
                                         final), compared by `orchidc compare` with its default
                                         thresholds: at most 0.2% of pixels off by more than 0.1
@@ -106,16 +107,20 @@ def main():
     failures, count = 0, 0
     with tempfile.TemporaryDirectory() as tmp:
         cases = []
-        for folder, case in (("samples", "samples"), ("samples/cutouts", "cutouts")):
-            for stem in sorted(f[:-5] for f in os.listdir(os.path.join(root, folder)) if f.endswith(".json")):
+        def stems(folder):  # documents, not operations files
+            return sorted(f[:-5] for f in os.listdir(os.path.join(root, folder))
+                          if f.endswith(".json") and not f.endswith(".ops.json"))
+        for folder, case in (("samples", "samples"), ("samples/cutouts", "cutouts"), ("samples/folded", "folded")):
+            for stem in stems(folder):
                 cases.append(("gltf", stem, f"{folder}/{stem}.json", f"golden/{case}/{stem}-expected.gltf"))
-        for stem in sorted(f[:-5] for f in os.listdir(os.path.join(root, "samples/cutouts")) if f.endswith(".json")):
-            for ext in ("json", "svg"):
-                cases.append(("analysis", stem, f"samples/cutouts/{stem}.json", f"golden/analysis/{stem}-expected.{ext}"))
-        for folder in ("samples", "samples/cutouts"):
-            for stem in sorted(f[:-5] for f in os.listdir(os.path.join(root, folder)) if f.endswith(".json")):
+        for folder in ("samples/cutouts", "samples/folded"):
+            for stem in stems(folder):
+                for ext in ("json", "svg"):
+                    cases.append(("analysis", stem, f"{folder}/{stem}.json", f"golden/analysis/{stem}-expected.{ext}"))
+        for folder in ("samples", "samples/cutouts", "samples/folded"):
+            for stem in stems(folder):
                 cases.append(("render", stem, f"{folder}/{stem}.json", f"golden/renders/{stem}-expected.png"))
-        for stem in sorted(f[:-5] for f in os.listdir(os.path.join(root, "tests/data/bad")) if f.endswith(".json")):
+        for stem in stems("tests/data/bad"):
             cases.append(("error", stem, f"tests/data/bad/{stem}.json", f"golden/errors/{stem}-expected.txt"))
         for kind, stem, source, golden in cases:
             count += 1

@@ -1,0 +1,101 @@
+// Folds: Eq. 1 of the sculpture paper (section 6.4), its arc and rigidity options
+// (section 6.5), and a length-keeping law for the stretch section 9 notes beyond 90 degrees.
+#include "sculpt/fold.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace orchid {
+
+double fold_profile(double t, double arc, double rigidity) {
+  const double p = std::pow(4.0, 0.5 - arc);
+  return (1 - rigidity) * std::pow(std::clamp(t, 0.0, 1.0), p) + rigidity;
+}
+
+namespace {
+
+// The isometric law's curve: at arc length s from the axis the sheet's tangent has
+// turned by phi(s); x(s) = integral of cos phi, z(s) = integral of sin phi. Tabulated
+// by Simpson's rule on 4096 steps; exact in closed form for Eq. 1's linear phi.
+class Bend {
+ public:
+  Bend(const FoldSpec& f, double dmax) : f_(f), dmax_(dmax) {
+    linear_ = f.arc == 0.5 && f.rigidity == 0;
+    if (linear_ || dmax <= 0) return;
+    x_.assign(kSteps + 1, 0.0);
+    z_.assign(kSteps + 1, 0.0);
+    const double h = dmax / kSteps;
+    auto phi = [&](double s) { return f.angle * fold_profile(s / dmax, f.arc, f.rigidity); };
+    for (int i = 0; i < kSteps; ++i) {
+      const double a = i * h, m = a + h / 2, b = a + h;
+      x_[i + 1] = x_[i] + h / 6 * (std::cos(phi(a)) + 4 * std::cos(phi(m)) + std::cos(phi(b)));
+      z_[i + 1] = z_[i] + h / 6 * (std::sin(phi(a)) + 4 * std::sin(phi(m)) + std::sin(phi(b)));
+    }
+  }
+  // Where the flat point at distance s >= 0 from the axis lands: (along normal, up).
+  std::pair<double, double> at(double s) const {
+    if (linear_) {
+      const double k = f_.angle / dmax_;  // curvature: the tangent turns by k per unit
+      if (std::fabs(k * s) < 1e-9) return {s, 0.5 * k * s * s};
+      return {std::sin(k * s) / k, (1 - std::cos(k * s)) / k};
+    }
+    const double u = std::clamp(s / dmax_ * kSteps, 0.0, static_cast<double>(kSteps));
+    const int i = std::min(static_cast<int>(u), kSteps - 1);
+    const double w = u - i;
+    return {x_[i] + w * (x_[i + 1] - x_[i]), z_[i] + w * (z_[i + 1] - z_[i])};
+  }
+
+ private:
+  static constexpr int kSteps = 4096;
+  const FoldSpec& f_;
+  double dmax_;
+  bool linear_ = false;
+  std::vector<double> x_, z_;
+};
+
+}  // namespace
+
+void apply_fold(const FoldSpec& f, const std::vector<Vec2>& flat, const std::vector<char>& moving,
+                std::vector<Vec3>& positions) {
+  double dmax = 0;
+  for (std::size_t i = 0; i < flat.size(); ++i)
+    if (moving[i]) dmax = std::max(dmax, std::fabs(dot(flat[i] - f.origin, f.normal)));
+  if (dmax <= 0 || f.angle == 0) return;
+  const Bend bend(f, dmax);
+  const Vec3 n{f.normal.x, f.normal.y, 0}, up{0, 0, 1};
+  for (std::size_t i = 0; i < flat.size(); ++i) {
+    if (!moving[i]) continue;
+    const double r = dot(flat[i] - f.origin, f.normal);
+    const double s = std::fabs(r), sign = r < 0 ? -1.0 : 1.0;
+    // The sheet there turns by phi in the same sense on both sides of the axis line.
+    const double phi = f.angle * fold_profile(s / dmax, f.arc, f.rigidity);
+    const Vec3 foot{flat[i].x - r * f.normal.x, flat[i].y - r * f.normal.y, f.plane_z};
+    // Where the flat vertex lands.
+    Vec3 landed;
+    if (f.law == FoldLaw::Linear) {
+      landed = foot + n * (r * std::cos(phi)) + up * (r * std::sin(phi));
+    } else {
+      const auto [x, z] = bend.at(s);
+      landed = foot + n * (sign * x) + up * (sign * z);
+    }
+    // Carry an earlier fold's offset along, turned with the sheet about the axis.
+    const Vec3 flat3{flat[i].x, flat[i].y, f.plane_z};
+    const Vec3 offset = positions[i] - flat3;
+    const double on = dot(offset, n), oz = offset.z;
+    const Vec3 along = offset - n * on - up * oz;
+    const double c = std::cos(phi), sn = std::sin(phi);
+    positions[i] = landed + along + n * (on * c - oz * sn) + up * (on * sn + oz * c);
+  }
+}
+
+double angle_from_drag(const FoldSpec& f, Vec2 at, Vec2 drag, double dmax) {
+  const double d_at = dot(at - f.origin, f.normal);
+  if (d_at <= 0 || dmax <= 0) return -1;
+  const double seen = d_at + dot(drag, f.normal);
+  if (seen > d_at) return -1;
+  // The point at d_at turns by phi_at and is then seen at d_at cos(phi_at).
+  const double phi_at = std::acos(std::clamp(seen / d_at, -1.0, 1.0));
+  return phi_at / fold_profile(d_at / dmax, f.arc, f.rigidity);
+}
+
+}  // namespace orchid

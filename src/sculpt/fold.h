@@ -1,0 +1,43 @@
+// Folding a foldable area about its axis (sculpture paper sections 6.4, 6.5 and 9).
+#pragma once
+
+#include <vector>
+
+#include "document/document.h"
+#include "geometry/vec.h"
+
+namespace orchid {
+
+struct FoldSpec {
+  Vec2 origin;                 // a point of the axis line (flat, canvas coordinates)
+  Vec2 direction;              // unit, along the axis
+  Vec2 normal;                 // unit, in the plane, toward the side that moves
+  double plane_z = 0;          // the height of the flat sheet
+  double angle = 0;            // radians; positive lifts toward the viewer (+z)
+  double arc = 0.5, rigidity = 0;
+  FoldLaw law = FoldLaw::Linear;
+};
+
+// The share of the fold angle a vertex at t = d / dmax turns by: Eq. 1 gives t. Section
+// 6.5's options reshape it: (1 - rigidity) t^p + rigidity with p = 4^(0.5 - arc), so the
+// defaults (arc 0.5, rigidity 0) are Eq. 1 exactly, rigidity 1 is cardboard (every vertex
+// the whole angle), a low arc folds late and flat, a high arc early and round.
+double fold_profile(double t, double arc, double rigidity);
+
+// Folds the vertices marked `moving`: each at signed distance r (along `normal`, from its
+// flat position) turns by angle * fold_profile(|r| / dmax), dmax being the largest |r| of
+// the moving vertices. The linear law rotates each vertex rigidly about the axis (Eq. 1,
+// which stretches the sheet, as section 9 says); the isometric law lays it on the curve
+// whose tangent turns by that angle, so lengths across the axis are kept. A vertex moved
+// by an earlier fold (a child area's) is carried along: its offset from where the flat
+// vertex lands turns with the sheet there. `flat` and `positions` are parallel arrays.
+void apply_fold(const FoldSpec& fold, const std::vector<Vec2>& flat, const std::vector<char>& moving,
+                std::vector<Vec3>& positions);
+
+// The angle (radians) that makes the point `at`, at distance d_at from the axis, look
+// dragged by `drag` in the front view (section 7.2: a drag orthogonal to the axis): its
+// projected distance becomes d_at + drag . normal. Negative when the drag is away from
+// the axis, which a fold cannot show.
+double angle_from_drag(const FoldSpec& fold, Vec2 at, Vec2 drag, double dmax);
+
+}  // namespace orchid
