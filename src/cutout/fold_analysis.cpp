@@ -241,9 +241,16 @@ FoldAnalysis analyze_folds(const std::vector<Vec2>& ring, Vec2 head) {
     any_junction_after |= !out.pruned[t] && out.reclassified[t] == TriangleClass::Junction;
   }
 
+  // Axes whose ends are both within two ring edges of another's are the same fold (a
+  // tie in a corridor of even width): the first one found is kept.
+  double mean_edge = 0;
+  for (std::size_t i = 0; i < n; ++i) mean_edge += distance(ring[i], ring[(i + 1) % n]) / static_cast<double>(n);
   auto add_axis = [&](FoldAxis::Kind kind, std::pair<std::uint32_t, std::uint32_t> e) {
+    const Vec2 p = ring[e.first], q = ring[e.second];
+    const double near = 2.5 * mean_edge;
     for (const FoldAxis& a : out.axes)
-      if ((a.a == e.first && a.b == e.second) || (a.a == e.second && a.b == e.first)) return;
+      if ((distance(a.from, p) < near && distance(a.to, q) < near) || (distance(a.from, q) < near && distance(a.to, p) < near))
+        return;
     FoldAxis axis;
     axis.kind = kind;
     axis.a = e.first, axis.b = e.second;
@@ -308,21 +315,26 @@ FoldAnalysis analyze_folds(const std::vector<Vec2>& ring, Vec2 head) {
   for (const Chain& c : chains) {
     std::vector<double> w;
     for (const auto& e : c.edges) w.push_back(distance(ring[e.first], ring[e.second]));
+    // Running maxima from either end, and the widest place since the last neck, keep
+    // this O(chain length).
+    std::vector<double> before(w.size()), after(w.size());
+    for (std::size_t i = 0; i < w.size(); ++i) before[i] = std::max(w[i], i ? before[i - 1] : 0.0);
+    for (std::size_t i = w.size(); i-- > 0;) after[i] = std::max(w[i], i + 1 < w.size() ? after[i + 1] : 0.0);
     std::vector<std::size_t> necks;
+    double since_neck = 0;  // the widest width after the last neck
     for (std::size_t i = 1; i + 1 < w.size(); ++i) {
+      since_neck = std::max(since_neck, w[i]);
       if (w[i] > w[i - 1] || w[i] > w[i + 1]) continue;
-      const double left = *std::max_element(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(i));
-      const double right = *std::max_element(w.begin() + static_cast<std::ptrdiff_t>(i) + 1, w.end());
-      if (std::min(left, right) < kNeckRatio * w[i]) continue;
+      if (std::min(before[i - 1], after[i + 1]) < kNeckRatio * w[i]) continue;
       if (!necks.empty()) {
         const std::size_t j = necks.back();
-        const double between = *std::max_element(w.begin() + static_cast<std::ptrdiff_t>(j), w.begin() + static_cast<std::ptrdiff_t>(i) + 1);
-        if (between < kNeckRatio * std::max(w[i], w[j])) {  // the same basin: keep the narrower
-          if (w[i] < w[j]) necks.back() = i;
+        if (since_neck < kNeckRatio * std::max(w[i], w[j])) {  // the same basin: keep the narrower
+          if (w[i] < w[j]) necks.back() = i, since_neck = w[i];
           continue;
         }
       }
       necks.push_back(i);
+      since_neck = w[i];
     }
     for (std::size_t i : necks) add_axis(FoldAxis::Kind::Narrowing, c.edges[i]);
   }
@@ -402,15 +414,24 @@ FoldAnalysis analyze_folds(const std::vector<Vec2>& ring, Vec2 head) {
     FoldableArea whole;
     whole.axis = 0;
     whole.whole = true;
-    whole.perimeter = ring;
-    for (std::uint32_t t = 0; t < count; ++t) whole.triangles.push_back(t), whole.area += triangle_area(m, m.triangles[t]);
+    whole.triangles = count;
+    whole.area = signed_area(ring);
     out.areas.push_back(std::move(whole));
     return out;
   }
 
   // Foldable areas (Fig. 11 e): each axis divides the sheet in two, "using the original
-  // (non-pruned) set of triangles". A triangle is on the side from `a` round to `b` when
-  // all its corners are in that stretch of the ring, since no triangle crosses the axis.
+  // (non-pruned) set of triangles". A side is the stretch of the ring from one end of
+  // the axis round to the other; its area comes from prefix sums of the shoelace terms,
+  // and a polygon of k corners triangulates into k - 2 triangles, so each area is O(1).
+  std::vector<double> shoelace(n + 1, 0.0);  // shoelace[i]: sum of cross(r_j, r_j+1) for j < i
+  for (std::size_t i = 0; i < n; ++i) shoelace[i + 1] = shoelace[i] + cross(ring[i], ring[(i + 1) % n]);
+  auto side_area = [&](std::uint32_t s0, std::uint32_t e0) {
+    // Edges s0 -> ... -> e0 along the ring, then the chord e0 -> s0.
+    double twice = e0 >= s0 ? shoelace[e0] - shoelace[s0] : (shoelace[n] - shoelace[s0]) + shoelace[e0];
+    twice += cross(ring[e0], ring[s0]);
+    return 0.5 * twice;
+  };
   struct Side {
     std::uint32_t s, e;  // the ring interval
   };
@@ -421,18 +442,8 @@ FoldAnalysis analyze_folds(const std::vector<Vec2>& ring, Vec2 head) {
       FoldableArea area;
       area.axis = static_cast<int>(ai);
       area.ring_begin = side.s, area.ring_end = side.e;
-      for (std::uint32_t i = side.s;; i = static_cast<std::uint32_t>((i + 1) % n)) {
-        area.perimeter.push_back(ring[i]);
-        if (i == side.e) break;
-      }
-      for (std::uint32_t t = 0; t < count; ++t) {
-        const Triangle& tri = m.triangles[t];
-        if (in_interval(tri[0], side.s, side.e, n) && in_interval(tri[1], side.s, side.e, n) &&
-            in_interval(tri[2], side.s, side.e, n)) {
-          area.triangles.push_back(t);
-          area.area += triangle_area(m, tri);
-        }
-      }
+      area.area = side_area(side.s, side.e);
+      area.triangles = (side.e + n - side.s) % n + 1 - 2;
       out.areas.push_back(std::move(area));
       sides.push_back(side);
     }
@@ -452,16 +463,42 @@ FoldAnalysis analyze_folds(const std::vector<Vec2>& ring, Vec2 head) {
   return out;
 }
 
+std::vector<Vec2> area_perimeter(const FoldAnalysis& analysis, const FoldableArea& area) {
+  if (!area.polygon.empty()) return area.polygon;
+  const std::vector<Vec2>& ring = analysis.mesh.vertices;
+  if (area.whole) return ring;
+  std::vector<Vec2> out;
+  for (std::uint32_t i = area.ring_begin;; i = static_cast<std::uint32_t>((i + 1) % ring.size())) {
+    out.push_back(ring[i]);
+    if (i == area.ring_end) break;
+  }
+  return out;
+}
+
 bool area_holds_ring_vertex(const FoldableArea& area, std::uint32_t i, std::size_t n) {
   return area.whole || in_interval(i, area.ring_begin, area.ring_end, n);
 }
 
 int pick_area(const FoldAnalysis& analysis, Vec2 p) {
+  // The boundary-only triangle under p (on an edge, either); an area holds it when its
+  // stretch of the ring holds all three corners.
+  const FlatMesh& m = analysis.mesh;
+  int under = -1;
+  for (std::size_t t = 0; t < m.triangles.size() && under < 0; ++t) {
+    const Vec2 a = m.vertices[m.triangles[t][0]], b = m.vertices[m.triangles[t][1]], c = m.vertices[m.triangles[t][2]];
+    if (cross(b - a, p - a) >= 0 && cross(c - b, p - b) >= 0 && cross(a - c, p - c) >= 0) under = static_cast<int>(t);
+  }
+  if (under < 0) return -1;
+  const Triangle& tri = m.triangles[static_cast<std::size_t>(under)];
   int best = -1;
   for (std::size_t i = 0; i < analysis.areas.size(); ++i) {
     const FoldableArea& a = analysis.areas[i];
-    if (a.triangles.empty() || !point_in_ring(a.perimeter, p)) continue;
-    if (best < 0 || a.area < analysis.areas[static_cast<std::size_t>(best)].area) best = static_cast<int>(i);
+    if (!a.polygon.empty()) continue;  // a crease's pieces are lifted by their crease, not picked
+    const bool holds = area_holds_ring_vertex(a, tri[0], m.vertices.size()) &&
+                       area_holds_ring_vertex(a, tri[1], m.vertices.size()) &&
+                       area_holds_ring_vertex(a, tri[2], m.vertices.size());
+    if (holds && a.area > 0 && (best < 0 || a.area < analysis.areas[static_cast<std::size_t>(best)].area))
+      best = static_cast<int>(i);
   }
   return best;
 }

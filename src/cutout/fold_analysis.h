@@ -33,17 +33,21 @@ struct FoldAxis {
 };
 const char* axis_kind_name(FoldAxis::Kind kind);
 
-// One side of an axis: the triangles of the boundary-only mesh that the axis and the
-// silhouette walk from `from` to `to` (counter-clockwise) enclose.
+// One side of an axis: what the axis and the silhouette walk from `from` to `to`
+// (counter-clockwise) enclose. Stored as that stretch of the ring, not as a list of
+// triangles or points, so that many nested areas cost O(1) each.
 struct FoldableArea {
   int axis = 0;
   int parent = -1;                 // the smallest area that strictly contains this one
   double area = 0;
-  std::vector<std::uint32_t> triangles;  // indices into the boundary-only mesh
-  std::vector<Vec2> perimeter;     // the polygon: the silhouette walk, closed by the axis
+  std::size_t triangles = 0;       // of the boundary-only mesh inside it
   bool whole = false;              // the whole part (the default axis's one area)
   std::uint32_t ring_begin = 0, ring_end = 0;  // else: the ring vertices from begin round to end
+  // A crease's piece starts and ends between ring vertices: its whole polygon.
+  std::vector<Vec2> polygon;
 };
+
+
 
 // Whether ring vertex i lies in the stretch of the ring an area's silhouette walk takes.
 bool area_holds_ring_vertex(const FoldableArea& area, std::uint32_t i, std::size_t ring_size);
@@ -57,12 +61,15 @@ struct FoldAnalysis {
   std::vector<FoldableArea> areas;       // two per axis (one for Default: the whole part)
 };
 
+// The polygon of an area: its stretch of the ring closed by its axis (or a crease's).
+std::vector<Vec2> area_perimeter(const FoldAnalysis& analysis, const FoldableArea& area);
+
 // `ring` is a prepared outline (counter-clockwise, simple); `head` the flower head, for
 // the default axis of Fig. 10.
 FoldAnalysis analyze_folds(const std::vector<Vec2>& ring, Vec2 head);
 
-// The smallest foldable area whose perimeter contains p (the paper's smallest-on-top
-// pick), or -1 if p is in none.
+// The smallest foldable area of the analysis whose perimeter contains p (the paper's
+// smallest-on-top pick; creases' pieces are not picked), or -1 if p is in none.
 int pick_area(const FoldAnalysis& analysis, Vec2 p);
 
 }  // namespace orchid

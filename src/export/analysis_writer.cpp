@@ -16,7 +16,7 @@ double rounded(double x) {
 
 nlohmann::json point(Vec2 p) { return nlohmann::json::array({rounded(p.x), rounded(p.y)}); }
 
-nlohmann::json class_counts(const FoldAnalysis& a, bool after) {
+nlohmann::ordered_json class_counts(const FoldAnalysis& a, bool after) {
   std::size_t t = 0, s = 0, j = 0;
   for (std::size_t i = 0; i < a.classes.size(); ++i) {
     if (after && a.pruned[i]) continue;
@@ -30,7 +30,7 @@ nlohmann::json class_counts(const FoldAnalysis& a, bool after) {
   counts["terminal"] = t;
   counts["sleeve"] = s;
   counts["junction"] = j;
-  return nlohmann::json::parse(counts.dump());
+  return counts;
 }
 
 }  // namespace
@@ -64,7 +64,7 @@ std::string write_analysis_json(const Flower& flower) {
       area["axis"] = a.areas[i].axis;
       area["parent"] = a.areas[i].parent < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(a.areas[i].parent);
       area["area"] = rounded(a.areas[i].area);
-      area["triangles"] = a.areas[i].triangles.size();
+      area["triangles"] = a.areas[i].triangles;
       c["foldable_areas"].push_back(area);
     }
     // What each fold or crease did, and the worst edge stretch that fold alone gives the
@@ -160,10 +160,16 @@ std::string write_analysis_svg(const Flower& flower) {
           .text(class_colour(pruned ? a.classes[t] : a.reclassified[t])).text("\" fill-opacity=\"")
           .text(pruned ? "0.22" : "0.85").text("\" stroke=\"#ffffff\" stroke-width=\"").num(line * 0.6).text("\"/>\n");
     }
-    // Foldable areas, outlined (dashed, inset a little so nested ones stay apart).
-    for (const FoldableArea& area : a.areas) {
+    // Foldable areas, outlined dashed: the smaller side of each axis (the larger is the
+    // rest of the part, and outlining it too would hide the outline).
+    for (std::size_t i = 0; i < a.areas.size(); ++i) {
+      const FoldableArea& area = a.areas[i];
+      const bool pair = i + 1 < a.areas.size() && a.areas[i + 1].axis == area.axis;
+      const bool pair_before = i > 0 && a.areas[i - 1].axis == area.axis;
+      if ((pair && a.areas[i + 1].area < area.area) || (pair_before && a.areas[i - 1].area <= area.area)) continue;
+      const std::vector<Vec2> perimeter = area_perimeter(a, area);
       s.text("<polygon points=\"");
-      for (std::size_t i = 0; i < area.perimeter.size(); ++i) s.text(i ? " " : "").xy(area.perimeter[i]);
+      for (std::size_t k = 0; k < perimeter.size(); ++k) s.text(k ? " " : "").xy(perimeter[k]);
       s.text("\" fill=\"none\" stroke=\"#1d7a3a\" stroke-opacity=\"0.7\" stroke-dasharray=\"").num(line * 4).text(" ")
           .num(line * 3).text("\" stroke-width=\"").num(line).text("\"/>\n");
     }

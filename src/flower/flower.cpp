@@ -61,6 +61,7 @@ struct PlannedFold {
   std::vector<char> moving;
   int area;
   int depth;  // ancestors of the area: children fold first
+  int axis = -1;
 };
 
 double worst_stretch(const FlatMesh& flat, const std::vector<Vec3>& positions) {
@@ -74,14 +75,47 @@ double worst_stretch(const FlatMesh& flat, const std::vector<Vec3>& positions) {
   return worst;
 }
 
-// Which vertices of the level-of-detail mesh an area holds: ring vertices by their
-// place on the ring, interior ones by point in polygon against the area's perimeter
-// (DESIGN.md section 1).
-std::vector<char> vertices_in(const FlatMesh& flat, const FoldableArea& area) {
-  std::vector<char> in(flat.vertices.size(), 0);
-  for (std::size_t i = 0; i < flat.vertices.size(); ++i)
-    in[i] = i < flat.boundary_count ? area_holds_ring_vertex(area, static_cast<std::uint32_t>(i), flat.boundary_count)
-                                    : (area.whole || point_in_ring(area.perimeter, flat.vertices[i]));
+// Which vertices of the level-of-detail mesh an area holds: flooded from the ring
+// vertices of its stretch of the ring through the mesh's edges, never across the axis
+// (the segment `from` -> `to`), so it costs O(the area's vertices) and needs no point in
+// polygon. Vertices on the axis itself stay put however they are counted.
+std::vector<char> vertices_in(const FlatMesh& flat, const FoldableArea& area, Vec2 from, Vec2 to) {
+  std::vector<char> in(flat.vertices.size(), area.whole ? 1 : 0);
+  if (area.whole) return in;
+  std::vector<std::vector<std::uint32_t>> next(flat.vertices.size());
+  for (const Triangle& t : flat.triangles)
+    for (int k = 0; k < 3; ++k) next[t[k]].push_back(t[(k + 1) % 3]), next[t[(k + 1) % 3]].push_back(t[k]);
+  auto crosses_axis = [&](Vec2 p, Vec2 q) {
+    const double d1 = cross(to - from, p - from), d2 = cross(to - from, q - from);
+    const double d3 = cross(q - p, from - p), d4 = cross(q - p, to - p);
+    return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+  };
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t i = 0; i < flat.boundary_count; ++i) {
+    if (!area_holds_ring_vertex(area, i, flat.boundary_count)) continue;
+    in[i] = 1;
+    // The axis's own ends touch both sides: the flood does not start from them.
+    if (area.polygon.empty() && (i == area.ring_begin || i == area.ring_end)) continue;
+    stack.push_back(i);
+  }
+  while (!stack.empty()) {
+    const std::uint32_t v = stack.back();
+    stack.pop_back();
+    for (std::uint32_t w : next[v]) {
+      if (in[w] || crosses_axis(flat.vertices[v], flat.vertices[w])) continue;
+      // Nor does it pass through a vertex on the axis line between its ends.
+      const Vec2 q = flat.vertices[w];
+      if (std::fabs(cross(to - from, q - from)) <= 1e-12 * dot(to - from, to - from) &&
+          dot(q - from, to - from) >= 0 && dot(q - to, from - to) >= 0) {
+        in[w] = 1;
+        continue;
+      }
+      // A ring vertex outside the area's stretch is on the other side.
+      if (w < flat.boundary_count && !area_holds_ring_vertex(area, w, flat.boundary_count)) continue;
+      in[w] = 1;
+      stack.push_back(w);
+    }
+  }
   return in;
 }
 
@@ -90,6 +124,9 @@ std::vector<char> vertices_in(const FlatMesh& flat, const FoldableArea& area) {
 bool plan_crease(const Operation& op, Part& part, Problems& problems, int& area_index) {
   const std::vector<Vec2>& ring = part.analysis.mesh.vertices;
   const std::size_t n = ring.size();
+  Box2 box;
+  for (Vec2 p : ring) box.add(p);
+  const double eps = 1e-7 * length(box.size());
   const Vec2 a = op.line[0], b = op.line[1];
   struct Hit { std::size_t edge; double t; Vec2 p; };
   std::vector<Hit> hits;
@@ -98,45 +135,72 @@ bool plan_crease(const Operation& op, Part& part, Problems& problems, int& area_
     const double den = cross(b - a, q - p);
     if (den == 0) continue;
     const double t = cross(p - a, q - p) / den, u = cross(p - a, b - a) / den;
-    if (t >= 0 && t <= 1 && u >= 0 && u < 1) hits.push_back({i, t, p + (q - p) * u});
+    if (t < 0 || t > 1 || u < 0 || u > 1) continue;
+    const Hit h{i, t, p + (q - p) * u};
+    // A line through a ring vertex meets both its edges: one crossing.
+    if (std::any_of(hits.begin(), hits.end(), [&](const Hit& o) { return distance(o.p, h.p) <= eps; })) continue;
+    hits.push_back(h);
   }
-  if (hits.size() != 2) {
-    op.problem(problems, op.line_offset,
-               "the crease does not cut the outline in two (it crosses the outline " + std::to_string(hits.size()) +
-                   " times; draw it from outside the part, across, to outside again)");
+  auto refuse = [&](std::size_t at, const std::string& why) {
+    op.problem(problems, at, why);
     return false;
-  }
-  if (!point_in_ring(ring, op.side)) {
-    op.problem(problems, op.side_offset, "the \"side\" to lift is outside the outline");
-    return false;
-  }
-  if (std::fabs(cross(b - a, op.side - a)) <= 1e-9 * length(b - a) * length(b - a)) {
-    op.problem(problems, op.side_offset, "the \"side\" to lift lies on the crease line");
-    return false;
-  }
+  };
+  const std::string how = "; draw it from outside the part, across it, to outside again";
+  if (hits.size() != 2)
+    return refuse(op.line_offset, "the crease does not cut the outline in two (it crosses the outline " +
+                                      std::to_string(hits.size()) + " times" + how + ")");
+  std::sort(hits.begin(), hits.end(), [](const Hit& x, const Hit& y) { return x.t < y.t; });
+  if (distance(hits[0].p, hits[1].p) <= eps || !point_in_ring(ring, (hits[0].p + hits[1].p) * 0.5))
+    return refuse(op.line_offset, "the crease runs outside the part between the places it crosses the outline" + how);
+  if (!point_in_ring(ring, op.side)) return refuse(op.side_offset, "the \"side\" to lift is outside the outline");
+  if (std::fabs(cross(b - a, op.side - a)) <= 1e-9 * length(b - a) * length(b - a))
+    return refuse(op.side_offset, "the \"side\" to lift lies on the crease line");
   // The two pieces: from one hit round the ring to the other, closed by the crease.
   FoldAxis axis;
   axis.kind = FoldAxis::Kind::Crease;
   axis.from = hits[0].p, axis.to = hits[1].p;
-  part.analysis.axes.push_back(axis);
-  const int axis_index = static_cast<int>(part.analysis.axes.size() - 1);
+  std::vector<FoldableArea> pieces;
   for (int side = 0; side < 2; ++side) {
-    const Hit& h0 = hits[side], h1 = hits[1 - side];
+    const Hit& h0 = hits[static_cast<std::size_t>(side)];
+    const Hit& h1 = hits[static_cast<std::size_t>(1 - side)];
     FoldableArea area;
-    area.axis = axis_index;
     area.ring_begin = static_cast<std::uint32_t>((h0.edge + 1) % n);
     area.ring_end = static_cast<std::uint32_t>(h1.edge);
-    area.perimeter.push_back(h0.p);
+    area.polygon.push_back(h0.p);
     for (std::size_t i = (h0.edge + 1) % n;; i = (i + 1) % n) {
-      area.perimeter.push_back(ring[i]);
+      area.polygon.push_back(ring[i]);
       if (i == h1.edge) break;
     }
-    area.perimeter.push_back(h1.p);
-    area.area = signed_area(area.perimeter);
-    part.analysis.areas.push_back(std::move(area));
-    if (point_in_ring(part.analysis.areas.back().perimeter, op.side)) area_index = static_cast<int>(part.analysis.areas.size() - 1);
+    area.polygon.push_back(h1.p);
+    area.area = signed_area(area.polygon);
+    if (!(area.area > eps * length(box.size()))) return refuse(op.line_offset, "the crease cuts off no part of the outline" + how);
+    pieces.push_back(std::move(area));
+  }
+  part.analysis.axes.push_back(axis);
+  const int axis_index = static_cast<int>(part.analysis.axes.size() - 1);
+  for (FoldableArea& piece : pieces) {
+    piece.axis = axis_index;
+    part.analysis.areas.push_back(std::move(piece));
+    if (point_in_ring(part.analysis.areas.back().polygon, op.side)) area_index = static_cast<int>(part.analysis.areas.size() - 1);
   }
   return area_index >= 0;
+}
+
+// How deep an area nests among all the part's areas, the analysis's and the creases'
+// pieces alike (each a stretch of the ring): the number of larger areas whose stretch
+// holds its stretch. Deeper areas fold first, so whatever holds them carries them.
+int depth_of(const FoldAnalysis& a, const FoldableArea& area) {
+  const std::size_t n = a.mesh.vertices.size();
+  auto inside = [&](const FoldableArea& x, const FoldableArea& y) {  // x's stretch within y's
+    if (y.whole) return true;
+    if (x.whole) return false;
+    return area_holds_ring_vertex(y, x.ring_begin, n) && area_holds_ring_vertex(y, x.ring_end, n) &&
+           (x.ring_begin + n - y.ring_begin) % n <= (x.ring_end + n - y.ring_begin) % n;
+  };
+  int depth = 0;
+  for (const FoldableArea& other : a.areas)
+    if (&other != &area && other.area > area.area && inside(area, other)) ++depth;
+  return depth;
 }
 
 bool apply_operations(const std::vector<std::pair<std::size_t, const Operation*>>& ops, Part& part, double plane_z,
@@ -171,15 +235,20 @@ bool apply_operations(const std::vector<std::pair<std::size_t, const Operation*>
     f.spec.origin = axis.from;
     f.spec.direction = dir;
     f.spec.normal = {-dir.y, dir.x};
-    // The side that moves is the one the picked point (or the crease's side) is on.
-    const Vec2 pick = op->kind == Operation::Kind::Fold ? op->at : op->side;
-    if (dot(pick - axis.from, f.spec.normal) < 0) f.spec.normal = f.spec.normal * -1;
+    // The side that moves is the area's: its point farthest from the axis line says which
+    // (not the picked point, which may lie on the axis).
+    double farthest = 0;
+    for (Vec2 p : area_perimeter(part.analysis, area)) {
+      const double d = dot(p - axis.from, f.spec.normal);
+      if (std::fabs(d) > std::fabs(farthest)) farthest = d;
+    }
+    if (farthest < 0) f.spec.normal = f.spec.normal * -1;
     f.spec.plane_z = plane_z;
     f.spec.law = op->law;
     // A crease is a hinge: the paper turns about it as a whole (rigidity 1).
     f.spec.arc = op->kind == Operation::Kind::Fold ? op->arc : 0.5;
     f.spec.rigidity = op->kind == Operation::Kind::Fold ? op->rigidity : 1.0;
-    f.moving = vertices_in(part.flat, area);
+    f.moving = vertices_in(part.flat, area, axis.from, axis.to);
     if (op->angle) {
       f.spec.angle = *op->angle * M_PI / 180;
     } else {
@@ -193,21 +262,34 @@ bool apply_operations(const std::vector<std::pair<std::size_t, const Operation*>
         continue;
       }
     }
-    for (int p = area.parent; p >= 0; p = part.analysis.areas[static_cast<std::size_t>(p)].parent) ++f.depth;
+    f.depth = depth_of(part.analysis, area);
+    f.axis = area.axis;
     plan.push_back(std::move(f));
   }
   if (!ok) return false;
-  // Children before parents (a parent's fold then carries its folded children along);
-  // creases, whose areas nest in no one's, after the folds; otherwise in order.
-  std::stable_sort(plan.begin(), plan.end(), [](const PlannedFold& x, const PlannedFold& y) {
-    const bool cx = x.op->kind == Operation::Kind::Crease, cy = y.op->kind == Operation::Kind::Crease;
-    if (cx != cy) return cy;
-    return x.depth > y.depth;
-  });
+  // Children before parents (a parent's fold then carries its folded children along),
+  // creases among them by where their pieces nest; otherwise in order.
+  std::stable_sort(plan.begin(), plan.end(), [](const PlannedFold& x, const PlannedFold& y) { return x.depth > y.depth; });
   std::vector<Vec3> flat3;
   for (Vec2 p : part.flat.vertices) flat3.push_back({p.x, p.y, plane_z});
+  // Where each vertex hangs from: itself, until a fold moves it; then the foot of its
+  // flat position on that fold's axis, so that a later (parent) fold carries the folded
+  // child as a whole from its hinge instead of bending it again.
+  // Two folds about one axis compound, so a vertex hangs from its anchor only for folds
+  // about other axes.
+  std::vector<Vec2> anchors = part.flat.vertices;
+  std::vector<int> anchor_axis(anchors.size(), -1);
   for (const PlannedFold& f : plan) {
-    apply_fold(f.spec, part.flat.vertices, f.moving, part.mesh.positions);
+    std::vector<Vec2> hang(anchors.size());
+    for (std::size_t i = 0; i < anchors.size(); ++i)
+      hang[i] = anchor_axis[i] >= 0 && anchor_axis[i] != f.axis ? anchors[i] : part.flat.vertices[i];
+    apply_fold(f.spec, hang, f.moving, part.mesh.positions, &part.flat.vertices);
+    for (std::size_t i = 0; i < anchors.size(); ++i)
+      if (f.moving[i] && anchor_axis[i] != f.axis) {
+        const Vec2 p = part.flat.vertices[i];
+        anchors[i] = p - f.spec.normal * dot(p - f.spec.origin, f.spec.normal);
+        anchor_axis[i] = f.axis;
+      }
     FoldRecord record;
     record.operation = f.op_index;
     record.crease = f.op->kind == Operation::Kind::Crease;
@@ -217,7 +299,7 @@ bool apply_operations(const std::vector<std::pair<std::size_t, const Operation*>
       FoldSpec alone = f.spec;
       alone.law = law;
       std::vector<Vec3> once = flat3;
-      apply_fold(alone, part.flat.vertices, f.moving, once);
+      apply_fold(alone, part.flat.vertices, f.moving, once, &part.flat.vertices);
       (law == FoldLaw::Linear ? record.stretch_linear : record.stretch_isometric) = worst_stretch(part.flat, once);
     }
     part.folds.push_back(record);

@@ -56,10 +56,11 @@ class Bend {
 }  // namespace
 
 void apply_fold(const FoldSpec& f, const std::vector<Vec2>& flat, const std::vector<char>& moving,
-                std::vector<Vec3>& positions) {
+                std::vector<Vec3>& positions, const std::vector<Vec2>* extent) {
+  const std::vector<Vec2>& reach = extent ? *extent : flat;
   double dmax = 0;
-  for (std::size_t i = 0; i < flat.size(); ++i)
-    if (moving[i]) dmax = std::max(dmax, std::fabs(dot(flat[i] - f.origin, f.normal)));
+  for (std::size_t i = 0; i < reach.size(); ++i)
+    if (moving[i]) dmax = std::max(dmax, std::fabs(dot(reach[i] - f.origin, f.normal)));
   if (dmax <= 0 || f.angle == 0) return;
   const Bend bend(f, dmax);
   const Vec3 n{f.normal.x, f.normal.y, 0}, up{0, 0, 1};
@@ -91,11 +92,28 @@ void apply_fold(const FoldSpec& f, const std::vector<Vec2>& flat, const std::vec
 double angle_from_drag(const FoldSpec& f, Vec2 at, Vec2 drag, double dmax) {
   const double d_at = dot(at - f.origin, f.normal);
   if (d_at <= 0 || dmax <= 0) return -1;
-  const double seen = d_at + dot(drag, f.normal);
-  if (seen > d_at) return -1;
-  // The point at d_at turns by phi_at and is then seen at d_at cos(phi_at).
-  const double phi_at = std::acos(std::clamp(seen / d_at, -1.0, 1.0));
-  return phi_at / fold_profile(d_at / dmax, f.arc, f.rigidity);
+  const double wanted = d_at + dot(drag, f.normal);
+  if (wanted > d_at) return -1;
+  // Where `at` is seen (its distance from the axis in the front view) after folding by a.
+  auto seen = [&](double a) {
+    FoldSpec g = f;
+    g.angle = a;
+    std::vector<Vec2> points{at, f.origin + f.normal * dmax};  // the second sets dmax
+    std::vector<char> moving{1, 1};
+    std::vector<Vec3> pos{{at.x, at.y, 0}, {points[1].x, points[1].y, 0}};
+    g.plane_z = 0;
+    apply_fold(g, points, moving, pos);
+    return dot(Vec2{pos[0].x, pos[0].y} - f.origin, f.normal);
+  };
+  // The seen distance shrinks as the angle grows until the point at `at` has turned a
+  // half turn; bisect on [0, that angle].
+  double lo = 0, hi = M_PI / std::max(fold_profile(d_at / dmax, f.arc, f.rigidity), 1e-9);
+  if (seen(hi) > wanted) return hi;  // as far as a fold can show
+  for (int i = 0; i < 80; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (seen(mid) > wanted ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
 }
 
 }  // namespace orchid

@@ -24,20 +24,23 @@ struct FoldSpec {
 // the whole angle), a low arc folds late and flat, a high arc early and round.
 double fold_profile(double t, double arc, double rigidity);
 
-// Folds the vertices marked `moving`: each at signed distance r (along `normal`, from its
-// flat position) turns by angle * fold_profile(|r| / dmax), dmax being the largest |r| of
-// the moving vertices. The linear law rotates each vertex rigidly about the axis (Eq. 1,
-// which stretches the sheet, as section 9 says); the isometric law lays it on the curve
-// whose tangent turns by that angle, so lengths across the axis are kept. A vertex moved
-// by an earlier fold (a child area's) is carried along: its offset from where the flat
-// vertex lands turns with the sheet there. `flat` and `positions` are parallel arrays.
-void apply_fold(const FoldSpec& fold, const std::vector<Vec2>& flat, const std::vector<char>& moving,
-                std::vector<Vec3>& positions);
+// Folds the vertices marked `moving`: each hangs from a flat point (`anchor`: its flat
+// position, or for a vertex of a child area folded before, the foot of that on the
+// child's axis); at signed distance r of the anchor from the axis (along `normal`) the
+// sheet turns by angle * fold_profile(|r| / dmax), dmax being the largest |r| of the
+// moving vertices' flat positions (`extent`, or the anchors when null). The linear law
+// rotates rigidly about the axis (Eq. 1, which stretches the sheet, as section 9 says);
+// the isometric law lays the sheet on the curve whose tangent turns by that angle, so
+// lengths across the axis are kept. The vertex's offset from its anchor (what earlier
+// folds did) turns with the sheet there. All arrays are parallel.
+void apply_fold(const FoldSpec& fold, const std::vector<Vec2>& anchor, const std::vector<char>& moving,
+                std::vector<Vec3>& positions, const std::vector<Vec2>* extent = nullptr);
 
-// The angle (radians) that makes the point `at`, at distance d_at from the axis, look
-// dragged by `drag` in the front view (section 7.2: a drag orthogonal to the axis): its
-// projected distance becomes d_at + drag . normal. Negative when the drag is away from
-// the axis, which a fold cannot show.
+// The angle (radians) that makes the point `at` look dragged by `drag` in the front view
+// (section 7.2: a drag orthogonal to the axis): under the fold's law, arc and rigidity,
+// its distance from the axis as seen from the front becomes d_at + drag . normal.
+// Solved by bisection over the angles for which that distance still shrinks. Negative
+// when the drag is away from the axis, which a fold cannot show.
 double angle_from_drag(const FoldSpec& fold, Vec2 at, Vec2 drag, double dmax);
 
 }  // namespace orchid

@@ -134,6 +134,20 @@ TEST(FoldAxes, GivesEachArmOfAUAnAxisAtTheInnerCorner) {
   }
 }
 
+TEST(FoldAxes, PutsAJunctionJunctionAxisAcrossTheCorridorOfAnH) {
+  // Fig. 11(c): two junctions (where the bar meets each upright) joined by a corridor.
+  const std::vector<Vec2> h{{-12, -15}, {-8, -15}, {-8, -2}, {8, -2}, {8, -15}, {12, -15},
+                            {12, 15},   {8, 15},   {8, 2},   {-8, 2}, {-8, 15}, {-12, 15}};
+  const FoldAnalysis a = analyze(h, 0.7);
+  ASSERT_EQ(count_kind(a, FoldAxis::Kind::JunctionJunction), 1u);
+  ASSERT_EQ(count_kind(a, FoldAxis::Kind::JunctionTerminal), 4u);  // the four arms
+  for (const FoldAxis& axis : a.axes)
+    if (axis.kind == FoldAxis::Kind::JunctionJunction) {
+      EXPECT_LE(std::fabs(axis.from.x), 8.0 + 1e-9);  // across the corridor
+      EXPECT_NEAR(distance(axis.from, axis.to), 4.0, 1e-9);
+    }
+}
+
 TEST(FoldableAreas, SplitTheSheetInTwoAtEachAxis) {
   const FoldAnalysis a = analyze(polar(120, [](double t) { return 12 + 8 * std::cos(3 * t); }), 1.0);
   ASSERT_EQ(a.areas.size(), 2 * a.axes.size());
@@ -143,7 +157,7 @@ TEST(FoldableAreas, SplitTheSheetInTwoAtEachAxis) {
   for (std::size_t i = 0; i < a.areas.size(); i += 2) {
     EXPECT_EQ(a.areas[i].axis, a.areas[i + 1].axis);
     EXPECT_NEAR(a.areas[i].area + a.areas[i + 1].area, total, 1e-9 * total);
-    EXPECT_EQ(a.areas[i].triangles.size() + a.areas[i + 1].triangles.size(), a.mesh.triangles.size());
+    EXPECT_EQ(a.areas[i].triangles + a.areas[i + 1].triangles, a.mesh.triangles.size());
   }
 }
 
@@ -164,7 +178,7 @@ TEST(PickArea, ChoosesTheSmallestAreaUnderThePoint) {
   const int lobe = pick_area(a, {17, 0});  // near the tip of the lobe on +x
   ASSERT_GE(lobe, 0);
   for (const FoldableArea& other : a.areas)
-    if (point_in_ring(other.perimeter, {17, 0})) {
+    if (point_in_ring(area_perimeter(a, other), {17, 0})) {
       EXPECT_LE(a.areas[static_cast<std::size_t>(lobe)].area, other.area);
     }
   EXPECT_EQ(pick_area(a, {100, 100}), -1);

@@ -186,6 +186,62 @@ TEST(Operations, FoldChildrenBeforeParentsWhateverTheirOrder) {
     EXPECT_NEAR(length(a->parts[0].mesh.positions[i] - b->parts[0].mesh.positions[i]), 0, 1e-12);
 }
 
+double worst_final_stretch(const Part& part) {
+  double worst = 0;
+  for (const Triangle& t : part.flat.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const auto a = t[k], b = t[(k + 1) % 3];
+      worst = std::max(worst, std::fabs(length(part.mesh.positions[b] - part.mesh.positions[a]) /
+                                            distance(part.flat.vertices[a], part.flat.vertices[b]) - 1));
+    }
+  return worst;
+}
+
+TEST(Operations, NestCreasesWithFoldsWhateverTheOrder) {
+  // A crease across the middle lobe, a fold of the lobe beyond it and of the whole right
+  // side: however they are listed, the child folds first and its holder carries it.
+  const std::string parent = R"({"fold": {"component": "t", "at": [9, 0.5], "angle": 90, "law": "isometric"}})";
+  const std::string child = R"({"fold": {"component": "t", "at": [20, 0], "angle": 90, "law": "isometric"}})";
+  const std::string crease = R"({"crease": {"component": "t", "line": [[9, -6], [9, 6]], "side": [12, 0], "angle": 40}})";
+  Problems p1, p2;
+  auto a = with_ops(parent + "," + child + "," + crease, p1), b = with_ops(crease + "," + child + "," + parent, p2);
+  ASSERT_TRUE(a && b);
+  EXPECT_LT(worst_final_stretch(a->parts[0]), 0.1);  // no tear; what is left is the hinge's row of triangles
+  for (std::size_t i = 0; i < a->parts[0].mesh.positions.size(); ++i)
+    ASSERT_NEAR(length(a->parts[0].mesh.positions[i] - b->parts[0].mesh.positions[i]), 0, 1e-9);
+}
+
+TEST(Operations, FoldAnAreaTheRightWayWhenAtLiesOnItsAxis) {
+  Problems problems;
+  auto on_axis = with_ops(R"({"fold": {"component": "t", "at": [14, 0], "angle": 60}})", problems);
+  auto inside = with_ops(R"({"fold": {"component": "t", "at": [14.2, 0], "angle": 60}})", problems);
+  ASSERT_TRUE(on_axis && inside);
+  double top_on = -1e9, top_in = -1e9;
+  for (const Vec3& p : on_axis->parts[0].mesh.positions) top_on = std::max(top_on, p.z);
+  for (const Vec3& p : inside->parts[0].mesh.positions) top_in = std::max(top_in, p.z);
+  EXPECT_GT(top_on, 1.0);  // lifted toward the viewer, not folded behind
+  EXPECT_NEAR(top_on, top_in, 0.5);
+}
+
+TEST(Operations, RefuseCreasesThatCrossAGapOrOnlyTouchACorner) {
+  // Across the gap between two arms the line meets the outline twice but runs outside.
+  const char* u = R"({"format": "orchid/1", "components": [{"id": "u", "kind": "cutout", "detail": 0.6,
+    "outline": [[-10,-10],[10,-10],[10,10],[5,10],[5,-5],[-5,-5],[-5,10],[-10,10]]}], "operations": [
+    {"crease": {"component": "u", "line": [[-7, 8], [7, 8]], "side": [8, 8], "angle": 30}}]})";
+  Problems problems;
+  EXPECT_FALSE(build(u, problems));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems.list()[0].message.find("runs outside the part"), std::string::npos) << problems.list()[0].message;
+  // Through one corner of a square and out: one crossing, not two.
+  const char* corner = R"({"format": "orchid/1", "components": [{"id": "q", "kind": "cutout",
+    "outline": [[0,0],[10,0],[10,10],[0,10]]}], "operations": [
+    {"crease": {"component": "q", "line": [[5, 15], [15, 5]], "side": [5, 5], "angle": 30}}]})";
+  Problems p2;
+  EXPECT_FALSE(build(corner, p2));
+  ASSERT_EQ(p2.size(), 1u);
+  EXPECT_NE(p2.list()[0].message.find("crosses the outline 1 times"), std::string::npos) << p2.list()[0].message;
+}
+
 TEST(Operations, CreaseLiftsTheSideAsAHinge) {
   Problems problems;
   auto flower = with_ops(R"({"crease": {"component": "t", "line": [[16, -9], [16, 9]], "side": [20, 0], "angle": 90}})", problems);

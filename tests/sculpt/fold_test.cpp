@@ -150,5 +150,19 @@ TEST(AngleFromDrag, MakesThePickedPointLookDraggedInTheFrontView) {
   EXPECT_LT(angle_from_drag(f, at, {1, 0}, 10), 0);  // away from the axis: no fold shows that
 }
 
+TEST(AngleFromDrag, HoldsForTheIsometricLawAndAnArcToo) {
+  for (double arc : {0.5, 0.9}) {
+    Strip s = strip();
+    FoldSpec f = about_y_axis(0, FoldLaw::Isometric);
+    f.arc = arc;
+    const Vec2 at{8, 0.5};
+    f.angle = angle_from_drag(f, at, {-3, 0}, 10);
+    ASSERT_GT(f.angle, 0);
+    s.flat.push_back(at), s.moving.push_back(1), s.positions.push_back({at.x, at.y, 0});
+    apply_fold(f, s.flat, s.moving, s.positions);
+    EXPECT_NEAR(s.positions.back().x, 5.0, 1e-6) << arc;
+  }
+}
+
 }  // namespace
 }  // namespace orchid
