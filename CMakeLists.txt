@@ -54,6 +54,7 @@ add_library(orchid STATIC
   src/cutout/lattice.cpp
   src/cutout/cutout_surface.cpp
   src/cutout/fold_analysis.cpp
+  src/surface/bspline.cpp
   src/sculpt/fold.cpp
   src/sculpt/snap.cpp
   src/flower/flower.cpp

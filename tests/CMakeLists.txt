@@ -16,6 +16,7 @@ add_executable(orchid_tests
   cutout/lattice_test.cpp
   cutout/cutout_surface_test.cpp
   cutout/fold_analysis_test.cpp
+  surface/bspline_test.cpp
   sculpt/snap_test.cpp
   sculpt/fold_test.cpp
   flower/flower_test.cpp

@@ -4,6 +4,7 @@ add_executable(orchid_bench
   triangulate_bench.cpp
   pov_bench.cpp
   fold_bench.cpp
+  surface_bench.cpp
 )
 target_link_libraries(orchid_bench PRIVATE orchid benchmark::benchmark_main)
 

@@ -1,0 +1,102 @@
+// Uniform bicubic B-splines. Basis: B0 = (1-t)^3/6, B1 = (3t^3 - 6t^2 + 4)/6,
+// B2 = (-3t^3 + 3t^2 + 3t + 1)/6, B3 = t^3/6 (the uniform cubic B-spline).
+#include "surface/bspline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace orchid {
+
+std::array<double, 4> bspline_basis(double t) {
+  const double s = 1 - t, t2 = t * t, t3 = t2 * t;
+  return {s * s * s / 6, (3 * t3 - 6 * t2 + 4) / 6, (-3 * t3 + 3 * t2 + 3 * t + 1) / 6, t3 / 6};
+}
+
+std::array<double, 4> bspline_basis_derivative(double t) {
+  const double s = 1 - t, t2 = t * t;
+  return {-s * s / 2, (9 * t2 - 12 * t) / 6, (-9 * t2 + 6 * t + 3) / 6, t2 / 2};
+}
+
+BSplineSurface::BSplineSurface(std::size_t rows, std::size_t columns, std::vector<Vec3> points)
+    : rows_(rows), columns_(columns), points_(std::move(points)) {
+  if (rows < 4 || columns < 4 || points_.size() != rows * columns)
+    throw std::invalid_argument("a bicubic B-spline needs a net of at least 4 x 4 points");
+}
+
+std::pair<std::size_t, double> BSplineSurface::locate(double s, std::size_t count) {
+  const std::size_t patches = count - 3;
+  const double x = std::clamp(s, 0.0, 1.0) * static_cast<double>(patches);
+  const std::size_t i = std::min(static_cast<std::size_t>(x), patches - 1);
+  return {i, x - static_cast<double>(i)};
+}
+
+Vec3 BSplineSurface::point(double u, double v) const {
+  const auto [c, tu] = locate(u, columns_);
+  const auto [r, tv] = locate(v, rows_);
+  const auto bu = bspline_basis(tu), bv = bspline_basis(tv);
+  Vec3 p{0, 0, 0};
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) p = p + at(r + j, c + i) * (bv[j] * bu[i]);
+  return p;
+}
+
+std::pair<Vec3, Vec3> BSplineSurface::derivatives(double u, double v) const {
+  const auto [c, tu] = locate(u, columns_);
+  const auto [r, tv] = locate(v, rows_);
+  const auto bu = bspline_basis(tu), bv = bspline_basis(tv);
+  const auto du = bspline_basis_derivative(tu), dv = bspline_basis_derivative(tv);
+  Vec3 su{0, 0, 0}, sv{0, 0, 0};
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      su = su + at(r + j, c + i) * (bv[j] * du[i]);
+      sv = sv + at(r + j, c + i) * (dv[j] * bu[i]);
+    }
+  // d/du of the global parameter: each patch spans 1 / patches of it.
+  return {su * static_cast<double>(columns_ - 3), sv * static_cast<double>(rows_ - 3)};
+}
+
+Vec3 BSplineSurface::normal(double u, double v) const {
+  auto [su, sv] = derivatives(u, v);
+  Vec3 n = cross(su, sv);
+  const double scale = length(su) * length(sv);
+  if (!(length(n) > 1e-12 * scale) || scale == 0) {
+    // A collapsed edge (a tip where a row shrinks to a point): look a little inside.
+    const double eps = 1e-4;
+    auto [su2, sv2] = derivatives(std::clamp(u, eps, 1 - eps), std::clamp(v, eps, 1 - eps));
+    n = cross(su2, sv2);
+  }
+  return normalized(n);
+}
+
+Mesh3 BSplineSurface::tessellate(std::size_t nu, std::size_t nv) const {
+  nu = std::max<std::size_t>(nu, 1), nv = std::max<std::size_t>(nv, 1);
+  Mesh3 m;
+  for (std::size_t j = 0; j <= nv; ++j)
+    for (std::size_t i = 0; i <= nu; ++i) {
+      const double u = static_cast<double>(i) / nu, v = static_cast<double>(j) / nv;
+      m.positions.push_back(point(u, v));
+      m.normals.push_back(normal(u, v));
+      m.uvs.push_back({u, v});
+    }
+  const auto w = static_cast<std::uint32_t>(nu + 1);
+  for (std::uint32_t j = 0; j < nv; ++j)
+    for (std::uint32_t i = 0; i < nu; ++i) {
+      const std::uint32_t a = j * w + i, b = a + 1, c = a + w, d = c + 1;
+      // (u right, v along) with normal u x v: counter-clockwise a, b, d then a, d, c.
+      m.triangles.push_back({a, b, d});
+      m.triangles.push_back({a, d, c});
+    }
+  return m;
+}
+
+BSplineSurface BSplineSurface::clamped() const {
+  const std::size_t rows = rows_ + 4, columns = columns_ + 4;
+  std::vector<Vec3> p(rows * columns);
+  for (std::size_t r = 0; r < rows; ++r)
+    for (std::size_t c = 0; c < columns; ++c)
+      p[r * columns + c] = at(std::clamp<std::size_t>(r, 2, rows_ + 1) - 2, std::clamp<std::size_t>(c, 2, columns_ + 1) - 2);
+  return BSplineSurface(rows, columns, std::move(p));
+}
+
+}  // namespace orchid
