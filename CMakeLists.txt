@@ -55,6 +55,7 @@ add_library(orchid STATIC
   src/cutout/cutout_surface.cpp
   src/cutout/fold_analysis.cpp
   src/surface/bspline.cpp
+  src/surface/petal.cpp
   src/sculpt/fold.cpp
   src/sculpt/snap.cpp
   src/flower/flower.cpp

@@ -17,6 +17,7 @@ add_executable(orchid_tests
   cutout/cutout_surface_test.cpp
   cutout/fold_analysis_test.cpp
   surface/bspline_test.cpp
+  surface/petal_test.cpp
   sculpt/snap_test.cpp
   sculpt/fold_test.cpp
   flower/flower_test.cpp

@@ -46,7 +46,19 @@ struct Material {
 
 // How a component's surface is made.
 enum class SurfaceKind {
-  Cutout,  // a paper cutout from an `outline` (sculpture paper section 6)
+  Cutout,       // a paper cutout from an `outline` (sculpture paper section 6)
+  ThreeStroke,  // a B-spline petal or sepal from `axis`, `left`, `right` (orchid paper 3.3)
+};
+
+// A modifier stroke of a three-stroke part (orchid paper section 3.3, Fig. 2 right).
+struct Modifier {
+  enum class Kind {
+    Across,  // `curve`: [x, dz] with x from -1 (left edge) to 1 (right edge), at `at` along the axis
+    Along,   // `along`: [t, dz] with t from 0 (base) to 1 (tip)
+  } kind = Kind::Across;
+  double at = 0.5;
+  std::vector<Vec2> curve;
+  std::size_t offset = 0;
 };
 
 struct Component {
@@ -54,6 +66,8 @@ struct Component {
   ComponentKind kind = ComponentKind::Cutout;
   SurfaceKind surface = SurfaceKind::Cutout;
   Stroke outline;
+  Stroke axis, left, right;  // ThreeStroke
+  std::vector<Modifier> modifiers;
   std::optional<double> detail;  // outline and interior spacing, document units
   std::size_t detail_offset = 0;
   int layer = 0;

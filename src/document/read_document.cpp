@@ -282,15 +282,62 @@ std::optional<Component> Reader::component(const JsonValue& v, std::size_t index
     error(v.offset, "a component needs a \"kind\"");
   }
 
-  for (const char* later : {"axis", "left", "right", "modifiers"})
-    if (const JsonValue* x = keys.take(later)) not_yet(x, std::string("a three-stroke B-spline part (\"") + later + "\")");
+  // Three strokes (orchid paper 3.3): the axis from base to tip, and the left and right
+  // edges drawn the same way.
+  const JsonValue* three[3] = {keys.take("axis"), keys.take("left"), keys.take("right")};
+  const JsonValue* modifiers = keys.take("modifiers");
+  if (three[0] || three[1] || three[2]) {
+    if (kind_ok && c.kind != ComponentKind::Sepal && c.kind != ComponentKind::Petal)
+      error(v.offset, "\"axis\", \"left\" and \"right\" make sepals and petals, not a " + std::string(kind_name(c.kind)));
+    const char* names[3] = {"axis", "left", "right"};
+    Stroke* strokes[3] = {&c.axis, &c.left, &c.right};
+    for (int i = 0; i < 3; ++i) {
+      if (!three[i]) {
+        error(v.offset, std::string("a three-stroke part needs \"") + names[i] + "\" too");
+        continue;
+      }
+      if (auto st = stroke(*three[i], names[i])) {
+        if (st->points.size() < 2) error(three[i]->offset, std::string("\"") + names[i] + "\" needs at least 2 points");
+        *strokes[i] = std::move(*st);
+      }
+    }
+    c.surface = SurfaceKind::ThreeStroke;
+  }
+  if (modifiers) {
+    if (c.surface != SurfaceKind::ThreeStroke) error(modifiers->offset, "\"modifiers\" warp three-stroke parts only");
+    else if (expect(*modifiers, JsonValue::Type::Array, "\"modifiers\""))
+      for (const JsonValue& mv : modifiers->items) {
+        if (!expect(mv, JsonValue::Type::Object, "a modifier")) continue;
+        Keys mk(*this, mv, "a modifier", {"across", "curve", "along"});
+        Modifier mod;
+        mod.offset = mv.offset;
+        const JsonValue *across = mk.take("across"), *curve = mk.take("curve"), *along = mk.take("along");
+        if (along && !across && !curve) {
+          mod.kind = Modifier::Kind::Along;
+          if (auto st = stroke(*along, "along")) mod.curve = st->points;
+        } else if (across && curve && !along) {
+          mod.kind = Modifier::Kind::Across;
+          if (auto f = number(*across, "\"across\"")) {
+            if (*f > 0 && *f < 1) mod.at = *f;
+            else error(across->offset, "\"across\" is a fraction along the axis, between 0 and 1");
+          }
+          if (auto st = stroke(*curve, "curve")) mod.curve = st->points;
+        } else {
+          error(mv.offset, "a modifier is either {\"across\": t, \"curve\": [[x, dz], ...]} or {\"along\": [[t, dz], ...]}");
+        }
+        if (!mod.curve.empty() && mod.curve.size() < 2) error(mv.offset, "a modifier's curve needs at least 2 points");
+        mk.finish();
+        c.modifiers.push_back(std::move(mod));
+      }
+  }
   for (const char* later : {"profile", "ripple"})
     if (const JsonValue* x = keys.take(later)) not_yet(x, std::string("a labellum built from its profile (\"") + later + "\")");
 
   if (const JsonValue* outline = keys.take("outline")) {
-    if (auto s = stroke(*outline, "outline")) c.outline = std::move(*s);
-  } else if (kind_ok) {
-    error(v.offset, "a component needs an \"outline\"");
+    if (c.surface == SurfaceKind::ThreeStroke) error(outline->offset, "a part is an \"outline\" or three strokes, not both");
+    else if (auto s = stroke(*outline, "outline")) c.outline = std::move(*s);
+  } else if (kind_ok && c.surface != SurfaceKind::ThreeStroke) {
+    error(v.offset, "a component needs an \"outline\" (or, for sepals and petals, \"axis\", \"left\" and \"right\")");
   }
 
   if (const JsonValue* detail = keys.take("detail")) {

@@ -44,8 +44,8 @@ std::string write_analysis_json(const Flower& flower) {
     const FoldAnalysis& a = part.analysis;
     nlohmann::ordered_json c;
     c["id"] = part.id;
-    c["surface"] = "cutout";
-    c["outline_points"] = part.flat.boundary_count;
+    c["surface"] = part.surface == SurfaceKind::ThreeStroke ? "three-stroke" : "cutout";
+    c["outline_points"] = a.mesh.vertices.size();
     c["triangles"] = class_counts(a, false);
     c["pruned"] = class_counts(a, true);
     c["fold_axes"] = nlohmann::ordered_json::array();
@@ -175,7 +175,7 @@ std::string write_analysis_svg(const Flower& flower) {
     }
     // The outline.
     s.text("<polygon points=\"");
-    for (std::size_t i = 0; i < part.flat.boundary_count; ++i) s.text(i ? " " : "").xy(part.flat.vertices[i]);
+    for (std::size_t i = 0; i < a.mesh.vertices.size(); ++i) s.text(i ? " " : "").xy(a.mesh.vertices[i]);
     s.text("\" fill=\"none\" stroke=\"#222222\" stroke-width=\"").num(line * 1.5).text("\"/>\n");
     // Axes, numbered as in the analysis JSON.
     for (std::size_t i = 0; i < a.axes.size(); ++i) {

@@ -9,9 +9,11 @@
 
 #include "cutout/cutout_surface.h"
 #include "cutout/lattice.h"
+#include "cutout/triangulate.h"
 #include "geometry/polyline.h"
 #include "preprocess/outline.h"
 #include "sculpt/fold.h"
+#include "surface/petal.h"
 #include "sculpt/snap.h"
 
 namespace orchid {
@@ -318,8 +320,46 @@ void recompute_normals(Mesh3& mesh) {
   for (std::size_t i = 0; i < sum.size(); ++i) mesh.normals[i] = normalized(sum[i]);
 }
 
+// A three-stroke petal or sepal (orchid paper section 3.3): a B-spline surface, laid on
+// its layer and snapped by its flat outline.
+std::optional<Part> build_three_stroke_part(const Document& doc, const Component& c, Problems& problems,
+                                            const std::vector<std::pair<std::size_t, const Operation*>>& ops) {
+  if (!ops.empty()) {
+    ops[0].second->problem(problems, ops[0].second->offset,
+                           "folds and creases on three-stroke parts are not supported by this version of orchidc yet");
+    return std::nullopt;
+  }
+  PetalSurface petal = build_petal(c.axis.points, c.left.points, c.right.points, c.modifiers);
+  if (petal.outline.size() < 3 || !(signed_area(petal.outline) > 0) || !ring_is_simple(petal.outline)) {
+    doc.problem(problems, c.axis.offset, c.id,
+                "the axis and edge strokes do not enclose a sheet (draw the left edge on the axis's left, the right on "
+                "its right, each from the base to the tip, not crossing)");
+    return std::nullopt;
+  }
+  Part part;
+  part.id = c.id;
+  part.kind = c.kind;
+  part.surface = SurfaceKind::ThreeStroke;
+  part.layer = c.layer;
+  part.material = c.material;
+  if (!c.material.color_given) part.material.color = default_color(c.kind);
+  part.analysis = analyze_folds(petal.outline, doc.head);
+  part.flat.vertices.clear();
+  for (const Vec3& p : petal.flat.positions) part.flat.vertices.push_back({p.x, p.y});
+  part.flat.triangles = petal.flat.triangles;
+  part.mesh = petal.mesh;
+  const double plane_z = c.layer * kLayerGapMetres / metres_per_unit(doc.units);
+  for (Vec3& p : part.mesh.positions) p.z += plane_z;
+  if (c.snap) {
+    const Vec2 t = snap_translation(petal.outline, doc.head);
+    for (Vec3& p : part.mesh.positions) p = {p.x + t.x, p.y + t.y, p.z};
+  }
+  return part;
+}
+
 std::optional<Part> build_part(const Document& doc, const Component& c, Problems& problems, const BuildLimits& limits,
                                const std::vector<std::pair<std::size_t, const Operation*>>& ops) {
+  if (c.surface == SurfaceKind::ThreeStroke) return build_three_stroke_part(doc, c, problems, ops);
   auto fail = [&](std::size_t offset, std::string message) {
     doc.problem(problems, offset, c.id, std::move(message));
     return std::nullopt;

@@ -26,6 +26,7 @@ struct FoldRecord {
 struct Part {
   std::string id;
   ComponentKind kind = ComponentKind::Cutout;
+  SurfaceKind surface = SurfaceKind::Cutout;
   int layer = 0;
   Material material;
   FlatMesh flat;          // the flat layout in canvas coordinates, as cut

@@ -22,6 +22,12 @@ BSplineSurface::BSplineSurface(std::size_t rows, std::size_t columns, std::vecto
     : rows_(rows), columns_(columns), points_(std::move(points)) {
   if (rows < 4 || columns < 4 || points_.size() != rows * columns)
     throw std::invalid_argument("a bicubic B-spline needs a net of at least 4 x 4 points");
+  Vec3 lo = points_[0], hi = points_[0];
+  for (const Vec3& p : points_) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  size_ = length(hi - lo);
 }
 
 std::pair<std::size_t, double> BSplineSurface::locate(double s, std::size_t count) {
@@ -59,10 +65,12 @@ std::pair<Vec3, Vec3> BSplineSurface::derivatives(double u, double v) const {
 Vec3 BSplineSurface::normal(double u, double v) const {
   auto [su, sv] = derivatives(u, v);
   Vec3 n = cross(su, sv);
-  const double scale = length(su) * length(sv);
-  if (!(length(n) > 1e-12 * scale) || scale == 0) {
-    // A collapsed edge (a tip where a row shrinks to a point): look a little inside.
-    const double eps = 1e-4;
+  const double a = length(su), b = length(sv);
+  // A collapsed edge (a tip where a row shrinks to a point) leaves one derivative as
+  // rounding noise, whose cross product points anywhere: look a little inside instead.
+  const double tiny = 1e-9 * size_;
+  if (!(a > tiny) || !(b > tiny) || !(length(n) > 1e-9 * a * b)) {
+    const double eps = 1e-3;
     auto [su2, sv2] = derivatives(std::clamp(u, eps, 1 - eps), std::clamp(v, eps, 1 - eps));
     n = cross(su2, sv2);
   }
@@ -80,12 +88,19 @@ Mesh3 BSplineSurface::tessellate(std::size_t nu, std::size_t nv) const {
       m.uvs.push_back({u, v});
     }
   const auto w = static_cast<std::uint32_t>(nu + 1);
+  // Where a row or column of the net collapses to a point (a petal's tip) its triangles
+  // have no area; importers split such degenerate primitives off, so they are dropped.
+  const double tiny = 1e-12 * size_ * size_;
+  auto add = [&](Triangle t) {
+    if (length(cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]])) > tiny)
+      m.triangles.push_back(t);
+  };
   for (std::uint32_t j = 0; j < nv; ++j)
     for (std::uint32_t i = 0; i < nu; ++i) {
       const std::uint32_t a = j * w + i, b = a + 1, c = a + w, d = c + 1;
       // (u right, v along) with normal u x v: counter-clockwise a, b, d then a, d, c.
-      m.triangles.push_back({a, b, d});
-      m.triangles.push_back({a, d, c});
+      add({a, b, d});
+      add({a, d, c});
     }
   return m;
 }

@@ -40,7 +40,8 @@ class BSplineSurface {
 
   // A grid of (nu + 1) x (nv + 1) vertices at equal parameter steps, with normals and
   // uvs (u across, v down, as glTF's texture coordinates run), triangulated
-  // counter-clockwise seen from the side the normals face.
+  // counter-clockwise seen from the side the normals face; triangles with no area (at a
+  // collapsed edge) are left out.
   Mesh3 tessellate(std::size_t nu = 30, std::size_t nv = 30) const;
 
   // The same surface's net with its boundary rows and columns tripled, so that the
@@ -53,6 +54,7 @@ class BSplineSurface {
   static std::pair<std::size_t, double> locate(double s, std::size_t count);
   std::size_t rows_, columns_;
   std::vector<Vec3> points_;
+  double size_ = 0;  // the net's bounding box diagonal: what "no derivative" is measured against
 };
 
 }  // namespace orchid

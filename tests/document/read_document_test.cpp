@@ -141,8 +141,33 @@ TEST(ReadDocument, ReportsEveryProblemNotJustTheFirst) {
 
 TEST(ReadDocument, SaysWhatIsNotSupportedYet) {
   const Problem p = only_problem(R"({"format": "orchid/1", "components": [
-      {"id": "s", "kind": "sepal", "axis": [[0,0],[0,1]], "outline": [[0,0],[1,0],[0,1]]}]})");
+      {"id": "l", "kind": "labellum", "profile": [[0,0],[0,1]], "outline": [[0,0],[1,0],[0,1]]}]})");
   EXPECT_NE(p.message.find("not supported"), std::string::npos);
+}
+
+TEST(ReadDocument, ReadsAThreeStrokeSepalWithItsModifiers) {
+  Problems problems;
+  auto doc = read(R"({"format": "orchid/1", "components": [{"id": "s", "kind": "sepal",
+    "axis": [[0, 4], [0, 40]], "left": [[0, 4], [-9, 20], [0, 40]], "right": [[0, 4], [9, 20], [0, 40]],
+    "modifiers": [{"across": 0.5, "curve": [[-1, 2], [0, 0], [1, 2]]}, {"along": [[0, 0], [0.7, 3], [1, 1]]}]}]})",
+                  problems);
+  ASSERT_TRUE(doc);
+  const Component& c = doc->components[0];
+  EXPECT_EQ(c.surface, SurfaceKind::ThreeStroke);
+  EXPECT_EQ(c.left.points.size(), 3u);
+  ASSERT_EQ(c.modifiers.size(), 2u);
+  EXPECT_EQ(c.modifiers[0].kind, Modifier::Kind::Across);
+  EXPECT_EQ(c.modifiers[1].kind, Modifier::Kind::Along);
+}
+
+TEST(ReadDocument, RefusesHalfAThreeStrokePartOrOneMixedWithAnOutline) {
+  EXPECT_NE(only_problem(R"({"format": "orchid/1", "components": [{"id": "s", "kind": "sepal",
+    "axis": [[0, 4], [0, 40]], "left": [[0, 4], [-9, 20], [0, 40]]}]})").message.find("needs \"right\""),
+            std::string::npos);
+  EXPECT_NE(only_problem(R"({"format": "orchid/1", "components": [{"id": "s", "kind": "cutout",
+    "axis": [[0, 4], [0, 40]], "left": [[0, 4], [-9, 20], [0, 40]], "right": [[0, 4], [9, 20], [0, 40]]}]})")
+                .message.find("make sepals and petals"),
+            std::string::npos);
 }
 
 TEST(LoadSource, TellsAMissingFileFromBadData) {
