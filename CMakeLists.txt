@@ -56,6 +56,7 @@ add_library(orchid STATIC
   src/cutout/fold_analysis.cpp
   src/surface/bspline.cpp
   src/surface/petal.cpp
+  src/surface/labellum.cpp
   src/sculpt/fold.cpp
   src/sculpt/snap.cpp
   src/flower/flower.cpp

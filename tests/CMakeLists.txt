@@ -18,6 +18,7 @@ add_executable(orchid_tests
   cutout/fold_analysis_test.cpp
   surface/bspline_test.cpp
   surface/petal_test.cpp
+  surface/labellum_test.cpp
   sculpt/snap_test.cpp
   sculpt/fold_test.cpp
   flower/flower_test.cpp

@@ -48,6 +48,7 @@ struct Material {
 enum class SurfaceKind {
   Cutout,       // a paper cutout from an `outline` (sculpture paper section 6)
   ThreeStroke,  // a B-spline petal or sepal from `axis`, `left`, `right` (orchid paper 3.3)
+  Profile,      // a labellum from one `profile` stroke, with a rippled lip (orchid paper 3.4)
 };
 
 // A modifier stroke of a three-stroke part (orchid paper section 3.3, Fig. 2 right).
@@ -68,6 +69,9 @@ struct Component {
   Stroke outline;
   Stroke axis, left, right;  // ThreeStroke
   std::vector<Modifier> modifiers;
+  Stroke profile;            // Profile
+  double ripple_height = 0;  // the lip's ripple, document units
+  int ripple_count = 0;
   std::optional<double> detail;  // outline and interior spacing, document units
   std::size_t detail_offset = 0;
   int layer = 0;

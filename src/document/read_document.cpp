@@ -330,14 +330,44 @@ std::optional<Component> Reader::component(const JsonValue& v, std::size_t index
         c.modifiers.push_back(std::move(mod));
       }
   }
-  for (const char* later : {"profile", "ripple"})
-    if (const JsonValue* x = keys.take(later)) not_yet(x, std::string("a labellum built from its profile (\"") + later + "\")");
+  // A labellum from its profile (orchid paper 3.4), with an optional rippled lip.
+  const JsonValue* profile = keys.take("profile");
+  const JsonValue* ripple = keys.take("ripple");
+  if (profile) {
+    if (kind_ok && c.kind != ComponentKind::Labellum) error(profile->offset, "a \"profile\" makes a labellum only");
+    if (auto st = stroke(*profile, "profile")) {
+      if (st->points.size() < 3) error(profile->offset, "a \"profile\" needs at least 3 points");
+      c.profile = std::move(*st);
+    }
+    c.surface = SurfaceKind::Profile;
+  }
+  if (ripple) {
+    if (!profile) {
+      error(ripple->offset, "a \"ripple\" goes with a labellum's \"profile\"");
+    } else if (expect(*ripple, JsonValue::Type::Object, "\"ripple\"")) {
+      Keys rk(*this, *ripple, "a ripple", {"height", "count"});
+      if (const JsonValue* h = rk.take("height"))
+        if (auto x = number(*h, "\"height\"")) {
+          if (*x >= 0) c.ripple_height = *x;
+          else error(h->offset, "a ripple's \"height\" is not negative");
+        }
+      if (const JsonValue* n = rk.take("count"))
+        if (auto x = number(*n, "\"count\"")) {
+          if (std::floor(*x) == *x && *x >= 0 && *x <= 64) c.ripple_count = static_cast<int>(*x);
+          else error(n->offset, "a ripple's \"count\" is a whole number from 0 to 64");
+        }
+      rk.finish();
+    }
+  }
 
+  if (profile && c.surface == SurfaceKind::Profile && (three[0] || three[1] || three[2]))
+    error(profile->offset, "a part is a \"profile\" or three strokes, not both");
   if (const JsonValue* outline = keys.take("outline")) {
-    if (c.surface == SurfaceKind::ThreeStroke) error(outline->offset, "a part is an \"outline\" or three strokes, not both");
+    if (c.surface != SurfaceKind::Cutout) error(outline->offset, "a part is an \"outline\", a \"profile\" or three strokes: one of them");
     else if (auto s = stroke(*outline, "outline")) c.outline = std::move(*s);
-  } else if (kind_ok && c.surface != SurfaceKind::ThreeStroke) {
-    error(v.offset, "a component needs an \"outline\" (or, for sepals and petals, \"axis\", \"left\" and \"right\")");
+  } else if (kind_ok && c.surface == SurfaceKind::Cutout) {
+    error(v.offset, "a component needs an \"outline\" (or, for sepals and petals, \"axis\", \"left\" and \"right\"; "
+                    "for a labellum, a \"profile\")");
   }
 
   if (const JsonValue* detail = keys.take("detail")) {

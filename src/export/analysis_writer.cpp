@@ -44,7 +44,9 @@ std::string write_analysis_json(const Flower& flower) {
     const FoldAnalysis& a = part.analysis;
     nlohmann::ordered_json c;
     c["id"] = part.id;
-    c["surface"] = part.surface == SurfaceKind::ThreeStroke ? "three-stroke" : "cutout";
+    c["surface"] = part.surface == SurfaceKind::ThreeStroke ? "three-stroke"
+                   : part.surface == SurfaceKind::Profile   ? "profile"
+                                                            : "cutout";
     c["outline_points"] = a.mesh.vertices.size();
     c["triangles"] = class_counts(a, false);
     c["pruned"] = class_counts(a, true);

@@ -13,6 +13,7 @@
 #include "geometry/polyline.h"
 #include "preprocess/outline.h"
 #include "sculpt/fold.h"
+#include "surface/labellum.h"
 #include "surface/petal.h"
 #include "sculpt/snap.h"
 
@@ -320,6 +321,18 @@ void recompute_normals(Mesh3& mesh) {
   for (std::size_t i = 0; i < sum.size(); ++i) mesh.normals[i] = normalized(sum[i]);
 }
 
+// A part's identity and look, whatever its surface.
+Part new_part(const Component& c, SurfaceKind surface) {
+  Part part;
+  part.id = c.id;
+  part.kind = c.kind;
+  part.surface = surface;
+  part.layer = c.layer;
+  part.material = c.material;
+  if (!c.material.color_given) part.material.color = default_color(c.kind);
+  return part;
+}
+
 // A three-stroke petal or sepal (orchid paper section 3.3): a B-spline surface, laid on
 // its layer and snapped by its flat outline.
 std::optional<Part> build_three_stroke_part(const Document& doc, const Component& c, Problems& problems,
@@ -336,13 +349,7 @@ std::optional<Part> build_three_stroke_part(const Document& doc, const Component
                 "its right, each from the base to the tip, not crossing)");
     return std::nullopt;
   }
-  Part part;
-  part.id = c.id;
-  part.kind = c.kind;
-  part.surface = SurfaceKind::ThreeStroke;
-  part.layer = c.layer;
-  part.material = c.material;
-  if (!c.material.color_given) part.material.color = default_color(c.kind);
+  Part part = new_part(c, SurfaceKind::ThreeStroke);
   part.analysis = analyze_folds(petal.outline, doc.head);
   part.flat.vertices.clear();
   for (const Vec3& p : petal.flat.positions) part.flat.vertices.push_back({p.x, p.y});
@@ -357,9 +364,46 @@ std::optional<Part> build_three_stroke_part(const Document& doc, const Component
   return part;
 }
 
+// A labellum built from its profile (orchid paper section 3.4): not flat, so it takes
+// poses, not folds (DESIGN.md section 3).
+std::optional<Part> build_profile_part(const Document& doc, const Component& c, Problems& problems,
+                                       const std::vector<std::pair<std::size_t, const Operation*>>& ops) {
+  if (!ops.empty()) {
+    ops[0].second->problem(problems, ops[0].second->offset,
+                           "a labellum built from its profile is not flat and cannot be folded (draw it as an "
+                           "\"outline\" to fold it into shape)");
+    return std::nullopt;
+  }
+  double ymin = INFINITY, ymax = -INFINITY;
+  for (Vec2 p : c.profile.points) ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
+  if (!(ymax - ymin > 0)) {
+    doc.problem(problems, c.profile.offset, c.id, "the profile has no height: draw the labellum's outline seen from the front");
+    return std::nullopt;
+  }
+  Part part = new_part(c, SurfaceKind::Profile);
+  part.mesh = build_labellum(c.profile.points, c.ripple_height, c.ripple_count);
+  const double plane_z = c.layer * kLayerGapMetres / metres_per_unit(doc.units);
+  for (Vec3& p : part.mesh.positions) p.z += plane_z;
+  if (c.snap) {
+    // The point of the profile nearest the head goes onto it.
+    Vec2 nearest = c.profile.points[0];
+    for (std::size_t i = 0; i + 1 < c.profile.points.size(); ++i) {
+      const Vec2 a = c.profile.points[i], b = c.profile.points[i + 1];
+      const double len2 = dot(b - a, b - a);
+      const double t = len2 > 0 ? std::clamp(dot(doc.head - a, b - a) / len2, 0.0, 1.0) : 0.0;
+      const Vec2 q = a + (b - a) * t;
+      if (distance(q, doc.head) < distance(nearest, doc.head)) nearest = q;
+    }
+    const Vec2 t = doc.head - nearest;
+    for (Vec3& p : part.mesh.positions) p = {p.x + t.x, p.y + t.y, p.z};
+  }
+  return part;
+}
+
 std::optional<Part> build_part(const Document& doc, const Component& c, Problems& problems, const BuildLimits& limits,
                                const std::vector<std::pair<std::size_t, const Operation*>>& ops) {
   if (c.surface == SurfaceKind::ThreeStroke) return build_three_stroke_part(doc, c, problems, ops);
+  if (c.surface == SurfaceKind::Profile) return build_profile_part(doc, c, problems, ops);
   auto fail = [&](std::size_t offset, std::string message) {
     doc.problem(problems, offset, c.id, std::move(message));
     return std::nullopt;
@@ -404,12 +448,7 @@ std::optional<Part> build_part(const Document& doc, const Component& c, Problems
   }
   const PreparedOutline& outline = std::get<PreparedOutline>(prepared);
 
-  Part part;
-  part.id = c.id;
-  part.kind = c.kind;
-  part.layer = c.layer;
-  part.material = c.material;
-  if (!c.material.color_given) part.material.color = default_color(c.kind);
+  Part part = new_part(c, SurfaceKind::Cutout);
   part.flat = build_cutout_surface(outline.ring, outline.spacing);
   part.analysis = analyze_folds(outline.ring, doc.head);
   const double plane_z = c.layer * kLayerGapMetres / metres_per_unit(doc.units);

@@ -151,6 +151,18 @@ std::vector<Vec2> resample_ring(const std::vector<Vec2>& ring, double spacing,
   return out;
 }
 
+Vec2 point_at_fraction(const std::vector<Vec2>& line, double s) {
+  double total = 0;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) total += distance(line[i], line[i + 1]);
+  double want = std::clamp(s, 0.0, 1.0) * total;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const double len = distance(line[i], line[i + 1]);
+    if (want <= len || i + 2 == line.size()) return len > 0 ? lerp(line[i], line[i + 1], std::min(want / len, 1.0)) : line[i];
+    want -= len;
+  }
+  return line.back();
+}
+
 bool point_in_ring(const std::vector<Vec2>& ring, Vec2 p) {
   bool inside = false;
   for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {

@@ -36,6 +36,9 @@ std::vector<std::size_t> douglas_peucker_ring(const std::vector<Vec2>& ring, dou
 std::vector<Vec2> resample_ring(const std::vector<Vec2>& ring, double spacing,
                                 double corner_degrees = 30.0);
 
+// The point at fraction s (0 to 1) of an open polyline's length.
+Vec2 point_at_fraction(const std::vector<Vec2>& line, double s);
+
 // Even-odd point-in-polygon test; points on the boundary may go either way.
 bool point_in_ring(const std::vector<Vec2>& ring, Vec2 p);
 

@@ -11,19 +11,6 @@
 namespace orchid {
 namespace {
 
-// The point at fraction s of a polyline's length.
-Vec2 at_fraction(const std::vector<Vec2>& line, double s) {
-  double total = 0;
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) total += distance(line[i], line[i + 1]);
-  double want = std::clamp(s, 0.0, 1.0) * total;
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const double len = distance(line[i], line[i + 1]);
-    if (want <= len || i + 2 == line.size()) return len > 0 ? lerp(line[i], line[i + 1], std::min(want / len, 1.0)) : line[i];
-    want -= len;
-  }
-  return line.back();
-}
-
 // A curve of [x, dz] points read as a function of x (sorted, clamped at its ends).
 double curve_at(std::vector<Vec2> curve, double x) {
   std::sort(curve.begin(), curve.end(), [](Vec2 a, Vec2 b) { return a.x < b.x; });
@@ -54,7 +41,7 @@ PetalSurface build_petal(const std::vector<Vec2>& axis, const std::vector<Vec2>&
   std::vector<Vec3> flat_net, net;
   for (std::size_t r = 0; r < rows; ++r) {
     const double t = static_cast<double>(r) / static_cast<double>(rows - 1);
-    const Vec2 a = at_fraction(axis, t), l = at_fraction(left, t), rt = at_fraction(right, t);
+    const Vec2 a = point_at_fraction(axis, t), l = point_at_fraction(left, t), rt = point_at_fraction(right, t);
     for (std::size_t c = 0; c < columns; ++c) {
       const double k = (static_cast<double>(c) - half) / half;  // -1 left edge .. 1 right edge
       const Vec2 p = k < 0 ? lerp(a, l, -k) : lerp(a, rt, k);

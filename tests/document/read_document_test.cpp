@@ -141,8 +141,20 @@ TEST(ReadDocument, ReportsEveryProblemNotJustTheFirst) {
 
 TEST(ReadDocument, SaysWhatIsNotSupportedYet) {
   const Problem p = only_problem(R"({"format": "orchid/1", "components": [
-      {"id": "l", "kind": "labellum", "profile": [[0,0],[0,1]], "outline": [[0,0],[1,0],[0,1]]}]})");
+      {"id": "c", "kind": "column", "outline": [[0,0],[1,0],[0,1]]}]})");
   EXPECT_NE(p.message.find("not supported"), std::string::npos);
+}
+
+TEST(ReadDocument, ReadsALabellumProfileWithItsRipple) {
+  Problems problems;
+  auto doc = read(R"({"format": "orchid/1", "components": [{"id": "lip", "kind": "labellum",
+    "ripple": {"height": 1.2, "count": 10}, "profile": [[-8, -3], [-3, -19], [0, -20], [3, -19], [8, -3]]}]})",
+                  problems);
+  ASSERT_TRUE(doc);
+  EXPECT_EQ(doc->components[0].surface, SurfaceKind::Profile);
+  EXPECT_EQ(doc->components[0].ripple_count, 10);
+  EXPECT_NE(only_problem(R"({"format": "orchid/1", "components": [{"id": "p", "kind": "petal",
+    "profile": [[-8, -3], [0, -20], [8, -3]]}]})").message.find("labellum only"), std::string::npos);
 }
 
 TEST(ReadDocument, ReadsAThreeStrokeSepalWithItsModifiers) {
