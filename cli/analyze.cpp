@@ -18,11 +18,6 @@ struct AnalyzeArgs {
   std::vector<std::string> outputs;
 };
 
-bool ends_with(const std::string& s, const char* suffix) {
-  const std::size_t n = std::char_traits<char>::length(suffix);
-  return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
-}
-
 int run_analyze(const AnalyzeArgs& args) {
   for (const std::string& out : args.outputs)
     if (!ends_with(out, ".json") && !ends_with(out, ".svg") && out != "-") {
@@ -40,9 +35,8 @@ int run_analyze(const AnalyzeArgs& args) {
     if (out == "-") to_stdout = bytes;
     else if (!files.stage(out, bytes, problems)) return report(problems);
   }
-  if (!files.commit(problems)) return report(problems);
-  if (!to_stdout.empty() && std::fwrite(to_stdout.data(), 1, to_stdout.size(), stdout) != to_stdout.size()) return kIoError;
-  return kOk;
+  const int code = finish_outputs(files, to_stdout, problems, "analyze");
+  return code < 0 ? report(problems) : code;
 }
 
 }  // namespace

@@ -15,10 +15,6 @@ namespace {
 
 enum class Format { Gltf, Glb, Pov, Png, Stdout };
 
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 struct BuildOptions {
   std::vector<std::string> ops;
   std::string document;
@@ -63,14 +59,8 @@ int run_build(const BuildOptions& options) {
     if (formats[i] == Format::Stdout) to_stdout = bytes;
     else if (!files.stage(options.outputs[i], bytes, problems)) return report(problems);
   }
-  if (!files.commit(problems)) return report(problems);
-  if (!to_stdout.empty()) {
-    if (std::fwrite(to_stdout.data(), 1, to_stdout.size(), stdout) != to_stdout.size() || std::fflush(stdout) != 0) {
-      std::fprintf(stderr, "orchidc build: error: cannot write to standard output\n");
-      return kIoError;
-    }
-  }
-  return kOk;
+  const int code = finish_outputs(files, to_stdout, problems, "build");
+  return code < 0 ? report(problems) : code;
 }
 
 }  // namespace

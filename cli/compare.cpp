@@ -13,6 +13,7 @@
 #include "exit_codes.h"
 #include "export/output_file.h"
 #include "imaging/imaging.h"
+#include "load.h"
 
 namespace orchid::cli {
 namespace {
@@ -27,12 +28,8 @@ struct CompareArgs {
 enum class Kind { Mesh, Image, Unknown };
 
 Kind kind_of(const std::string& path) {
-  auto ends = [&](const char* s) {
-    const std::size_t n = std::char_traits<char>::length(s);
-    return path.size() >= n && path.compare(path.size() - n, n, s) == 0;
-  };
-  if (ends(".gltf") || ends(".glb")) return Kind::Mesh;
-  if (ends(".png") || ends(".PNG")) return Kind::Image;
+  if (ends_with(path, ".gltf") || ends_with(path, ".glb")) return Kind::Mesh;
+  if (ends_with(path, ".png") || ends_with(path, ".PNG")) return Kind::Image;
   return Kind::Unknown;
 }
 

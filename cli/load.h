@@ -9,11 +9,29 @@
 #include <string>
 
 #include "document/read_document.h"
+#include "export/output_file.h"
 #include "export/pov_writer.h"
 #include "flower/flower.h"
 #include "render/povray.h"
 
 namespace orchid::cli {
+
+inline bool ends_with(const std::string& s, const char* suffix) {
+  const std::size_t n = std::char_traits<char>::length(suffix);
+  return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
+}
+
+// Renames the staged outputs into place, then writes `to_stdout` (for an output "-").
+// Returns a problem-mapped exit code, or 0.
+inline int finish_outputs(OutputSet& files, const std::string& to_stdout, Problems& problems, const char* command) {
+  if (!files.commit(problems)) return -1;
+  if (!to_stdout.empty() &&
+      (std::fwrite(to_stdout.data(), 1, to_stdout.size(), stdout) != to_stdout.size() || std::fflush(stdout) != 0)) {
+    std::fprintf(stderr, "orchidc %s: error: cannot write to standard output\n", command);
+    return 74;
+  }
+  return 0;
+}
 
 // The document, then each --ops file's operations after its own, in the order given.
 inline std::optional<Flower> load_flower(const std::string& path, const std::vector<std::string>& ops_files,

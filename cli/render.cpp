@@ -39,8 +39,7 @@ int run_render(const RenderArgs& args) {
     std::fprintf(stderr, "orchidc render: error: --quality must be draft or final, not '%s'\n", args.quality.c_str());
     return kUsage;
   }
-  if (!args.scene.empty() && (args.scene == args.output || args.scene.size() < 4 ||
-                              args.scene.compare(args.scene.size() - 4, 4, ".pov") != 0)) {
+  if (!args.scene.empty() && (args.scene == args.output || !ends_with(args.scene, ".pov"))) {
     std::fprintf(stderr, "orchidc render: error: --scene must be a .pov file other than the output, not '%s'\n",
                  args.scene.c_str());
     return kUsage;
@@ -49,7 +48,7 @@ int run_render(const RenderArgs& args) {
     std::fprintf(stderr, "orchidc render: error: --timeout must be a positive number of seconds\n");
     return kUsage;
   }
-  if (args.output.size() < 4 || args.output.compare(args.output.size() - 4, 4, ".png") != 0) {
+  if (!ends_with(args.output, ".png")) {
     std::fprintf(stderr, "orchidc render: error: the output must be a .png file, not '%s'\n", args.output.c_str());
     return kUsage;
   }

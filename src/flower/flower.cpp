@@ -10,6 +10,7 @@
 #include "cutout/cutout_surface.h"
 #include "cutout/lattice.h"
 #include "cutout/triangulate.h"
+#include "geometry/mesh_normals.h"
 #include "geometry/polyline.h"
 #include "preprocess/outline.h"
 #include "sculpt/fold.h"
@@ -82,12 +83,18 @@ double worst_stretch(const FlatMesh& flat, const std::vector<Vec3>& positions) {
 // vertices of its stretch of the ring through the mesh's edges, never across the axis
 // (the segment `from` -> `to`), so it costs O(the area's vertices) and needs no point in
 // polygon. Vertices on the axis itself stay put however they are counted.
-std::vector<char> vertices_in(const FlatMesh& flat, const FoldableArea& area, Vec2 from, Vec2 to) {
-  std::vector<char> in(flat.vertices.size(), area.whole ? 1 : 0);
-  if (area.whole) return in;
-  std::vector<std::vector<std::uint32_t>> next(flat.vertices.size());
+using Neighbours = std::vector<std::vector<std::uint32_t>>;
+
+Neighbours neighbours_of(const FlatMesh& flat) {
+  Neighbours next(flat.vertices.size());
   for (const Triangle& t : flat.triangles)
     for (int k = 0; k < 3; ++k) next[t[k]].push_back(t[(k + 1) % 3]), next[t[(k + 1) % 3]].push_back(t[k]);
+  return next;
+}
+
+std::vector<char> vertices_in(const FlatMesh& flat, const Neighbours& next, const FoldableArea& area, Vec2 from, Vec2 to) {
+  std::vector<char> in(flat.vertices.size(), area.whole ? 1 : 0);
+  if (area.whole) return in;
   auto crosses_axis = [&](Vec2 p, Vec2 q) {
     const double d1 = cross(to - from, p - from), d2 = cross(to - from, q - from);
     const double d3 = cross(q - p, from - p), d4 = cross(q - p, to - p);
@@ -210,6 +217,7 @@ bool apply_operations(const std::vector<std::pair<std::size_t, const Operation*>
                       Problems& problems) {
   std::vector<PlannedFold> plan;
   const std::vector<Vec2>& ring = part.analysis.mesh.vertices;
+  const Neighbours next = neighbours_of(part.flat);  // once for all the part's folds
   bool ok = true;
   for (const auto& [index, op] : ops) {
     PlannedFold f{index, op, {}, {}, -1, 0};
@@ -251,7 +259,7 @@ bool apply_operations(const std::vector<std::pair<std::size_t, const Operation*>
     // A crease is a hinge: the paper turns about it as a whole (rigidity 1).
     f.spec.arc = op->kind == Operation::Kind::Fold ? op->arc : 0.5;
     f.spec.rigidity = op->kind == Operation::Kind::Fold ? op->rigidity : 1.0;
-    f.moving = vertices_in(part.flat, area, axis.from, axis.to);
+    f.moving = vertices_in(part.flat, next, area, axis.from, axis.to);
     if (op->angle) {
       f.spec.angle = *op->angle * M_PI / 180;
     } else {
@@ -308,17 +316,6 @@ bool apply_operations(const std::vector<std::pair<std::size_t, const Operation*>
     part.folds.push_back(record);
   }
   return true;
-}
-
-// Vertex normals of a folded surface: area-weighted face normals (the faces are
-// counter-clockwise seen from +z in the flat layout, so they face the viewer there).
-void recompute_normals(Mesh3& mesh) {
-  std::vector<Vec3> sum(mesh.positions.size(), Vec3{0, 0, 0});
-  for (const Triangle& t : mesh.triangles) {
-    const Vec3 n = cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]);
-    for (std::uint32_t i : t) sum[i] = sum[i] + n;
-  }
-  for (std::size_t i = 0; i < sum.size(); ++i) mesh.normals[i] = normalized(sum[i]);
 }
 
 // A part's identity and look, whatever its surface.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/mesh_normals.h"
 #include "geometry/polyline.h"
 #include "surface/bspline.h"
 
@@ -49,14 +50,7 @@ Mesh3 build_labellum(const std::vector<Vec2>& profile, double ripple_height, int
       const double rho = s * ripple_height * std::sin(ripple_count * 2 * M_PI * t) * std::sin(0.5 * 2 * M_PI * t);
       mesh.positions[i] = mesh.positions[i] + mesh.normals[i] * rho;
     }
-    // Normals of the rippled surface, from its faces.
-    std::vector<Vec3> sum(mesh.positions.size(), Vec3{0, 0, 0});
-    for (const Triangle& t : mesh.triangles) {
-      const Vec3 n = cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]);
-      for (std::uint32_t k : t) sum[k] = sum[k] + n;
-    }
-    for (std::size_t i = 0; i < sum.size(); ++i)
-      if (length(sum[i]) > 0) mesh.normals[i] = normalized(sum[i]);
+    recompute_normals(mesh);  // of the rippled surface, from its faces
   }
   return mesh;
 }
