@@ -58,9 +58,11 @@ add_library(orchid STATIC
   src/surface/bspline.cpp
   src/surface/petal.cpp
   src/surface/labellum.cpp
+  src/surface/column.cpp
   src/sculpt/fold.cpp
   src/sculpt/snap.cpp
   src/flower/flower.cpp
+  src/flower/pose.cpp
   src/export/gltf_writer.cpp   # tinygltf's header: here and in gltf_reader.cpp only
   src/export/gltf_reader.cpp
   src/export/pov_writer.cpp

@@ -19,9 +19,11 @@ add_executable(orchid_tests
   surface/bspline_test.cpp
   surface/petal_test.cpp
   surface/labellum_test.cpp
+  surface/column_test.cpp
   sculpt/snap_test.cpp
   sculpt/fold_test.cpp
   flower/flower_test.cpp
+  flower/pose_test.cpp
   export/gltf_writer_test.cpp
   export/pov_writer_test.cpp
   export/output_file_test.cpp

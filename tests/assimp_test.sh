@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A second real importer: assimp reads every sample's .glb and finds a mesh per component.
+# A second real importer: assimp reads every sample's .glb and finds a mesh per part.
 set -euo pipefail
 orchidc=$1 root=$2
 tmp=$(mktemp -d)
@@ -8,7 +8,9 @@ fail=0
 while IFS= read -r doc; do
   stem=$(basename "$doc" .json)
   "$orchidc" build "$doc" -o "$tmp/$stem.glb"
-  want=$(python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["components"]))' "$doc")
+  # A mesh per component, and per copy: one a mirror makes, three an arrange makes.
+  want=$(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); ops=d.get("operations", [])
+print(len(d["components"]) + sum(1 for o in ops if "mirror" in o) + 3 * sum(1 for o in ops if "arrange" in o))' "$doc")
   if ! assimp info "$tmp/$stem.glb" >"$tmp/info" 2>&1; then
     echo "FAIL $stem: assimp could not read it"; cat "$tmp/info"; fail=1; continue
   fi

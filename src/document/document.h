@@ -49,6 +49,7 @@ enum class SurfaceKind {
   Cutout,       // a paper cutout from an `outline` (sculpture paper section 6)
   ThreeStroke,  // a B-spline petal or sepal from `axis`, `left`, `right` (orchid paper 3.3)
   Profile,      // a labellum from one `profile` stroke, with a rippled lip (orchid paper 3.4)
+  Inflated,     // a column: a closed body inflated from an `outline` (Teddy's chordal axis)
 };
 
 // A modifier stroke of a three-stroke part (orchid paper section 3.3, Fig. 2 right).
@@ -85,10 +86,12 @@ enum class FoldLaw {
   Isometric,  // a cylindrical bend with the same angles, keeping lengths along the sheet
 };
 
-// A fold or crease (DESIGN.md section 3). Coordinates are those of the sketch as drawn.
-// Each remembers its file (the document or an --ops file) and places, for messages.
+// An operation (DESIGN.md section 3): a fold or crease shapes a part's flat layout; a
+// rotate, mirror or arrange poses parts about the head (sculpture paper section 8).
+// Coordinates are those of the sketch as drawn. Each remembers its file (the document
+// or an --ops file) and places, for messages.
 struct Operation {
-  enum class Kind { Fold, Crease } kind = Kind::Fold;
+  enum class Kind { Fold, Crease, Rotate, Mirror, Arrange } kind = Kind::Fold;
   std::shared_ptr<const SourceFile> source;
   std::size_t offset = 0;
   std::string component;
@@ -108,6 +111,20 @@ struct Operation {
   std::size_t line_offset = 0;
   Vec2 side;
   std::size_t side_offset = 0;
+  // rotate: yaw and pitch (degrees), or a trackball drag from one canvas point to another
+  double yaw = 0, pitch = 0;
+  std::optional<std::array<Vec2, 2>> trackball;
+  std::size_t trackball_offset = 0;
+  // mirror: the copy's id
+  std::string as;
+  std::size_t as_offset = 0;
+  // arrange: `component` is the sketched sepal, `petal` the sketched petal; the lateral
+  // sepals and the petals stand these many degrees from the dorsal sepal
+  std::string petal;
+  std::size_t petal_offset = 0;
+  double sepal_angle = 125, petal_angle = 80;
+
+  bool shapes() const { return kind == Kind::Fold || kind == Kind::Crease; }
 
   void problem(Problems& problems, std::size_t at_byte, std::string message) const {
     problems.at(*source, at_byte, component, std::move(message));

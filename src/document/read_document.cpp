@@ -212,6 +212,8 @@ class Reader {
   std::optional<Material> material(const JsonValue& v);
   std::optional<Component> component(const JsonValue& v, std::size_t index);
   std::optional<Operation> operation(const JsonValue& v, std::size_t index);
+  std::optional<Operation> pose(const JsonMember& m, std::size_t index);
+  std::optional<std::string> component_id(const JsonValue& v, const std::string& what);
   std::vector<Operation> operations(const JsonValue& v);
 
   std::shared_ptr<const SourceFile> shared_;
@@ -275,8 +277,6 @@ std::optional<Component> Reader::component(const JsonValue& v, std::size_t index
       if (!kind_ok)
         error(kind->offset, "unknown kind \"" + kind->string +
                                 "\" (expected \"sepal\", \"petal\", \"labellum\", \"column\" or \"cutout\")");
-      else if (c.kind == ComponentKind::Column)
-        not_yet(kind, "a \"column\" (a body inflated from its outline)");
     }
   } else {
     error(v.offset, "a component needs a \"kind\"");
@@ -408,7 +408,7 @@ std::optional<Operation> Reader::operation(const JsonValue& v, std::size_t index
   component_.clear();
   if (!expect(v, JsonValue::Type::Object, "an operation")) return std::nullopt;
   if (v.members.size() != 1) {
-    error(v.offset, "an operation is an object with one key: \"fold\", \"crease\", \"rotate\" or \"mirror\"");
+    error(v.offset, "an operation is an object with one key: \"fold\", \"crease\", \"rotate\", \"mirror\" or \"arrange\"");
     return std::nullopt;
   }
   const JsonMember& m = v.members[0];
@@ -416,12 +416,10 @@ std::optional<Operation> Reader::operation(const JsonValue& v, std::size_t index
   Operation op;
   op.source = shared_;
   op.offset = v.offset;
-  if (m.key == "rotate" || m.key == "mirror") {
-    not_yet(&m.value, "a \"" + m.key + "\" operation (posing about the head)");
-    return std::nullopt;
-  }
+  const char* expected = "(expected \"fold\", \"crease\", \"rotate\", \"mirror\" or \"arrange\")";
+  if (m.key == "rotate" || m.key == "mirror" || m.key == "arrange") return pose(m, index);
   if (m.key != "fold" && m.key != "crease") {
-    error(m.key_offset, "unknown operation \"" + m.key + "\" (expected \"fold\", \"crease\", \"rotate\" or \"mirror\")");
+    error(m.key_offset, "unknown operation \"" + m.key + "\" " + expected);
     return std::nullopt;
   }
   op.kind = m.key == "fold" ? Operation::Kind::Fold : Operation::Kind::Crease;
@@ -491,6 +489,86 @@ std::optional<Operation> Reader::operation(const JsonValue& v, std::size_t index
       error(body.offset, "a crease needs a \"side\", a point on the part to lift");
     }
     if (!op.angle && problems_.size() == before) error(body.offset, "a crease needs an \"angle\"");
+  }
+  keys.finish();
+  component_.clear();
+  if (problems_.size() != before) return std::nullopt;
+  return op;
+}
+
+std::optional<std::string> Reader::component_id(const JsonValue& v, const std::string& what) {
+  if (!expect(v, JsonValue::Type::String, what)) return std::nullopt;
+  if (!is_id(v.string)) {
+    error(v.offset, what + " must be 1 to 64 letters, digits, '_' or '-', not \"" + v.string + "\"");
+    return std::nullopt;
+  }
+  return v.string;
+}
+
+// rotate, mirror and arrange: poses about the head (sculpture paper section 8.3).
+std::optional<Operation> Reader::pose(const JsonMember& m, std::size_t index) {
+  const std::size_t before = problems_.size();
+  Operation op;
+  op.source = shared_;
+  op.offset = m.key_offset;
+  op.kind = m.key == "rotate" ? Operation::Kind::Rotate : m.key == "mirror" ? Operation::Kind::Mirror : Operation::Kind::Arrange;
+  const JsonValue& body = m.value;
+  if (!expect(body, JsonValue::Type::Object, "\"" + m.key + "\"")) return std::nullopt;
+  const std::vector<std::string> allowed =
+      op.kind == Operation::Kind::Rotate   ? std::vector<std::string>{"component", "yaw", "pitch", "trackball"}
+      : op.kind == Operation::Kind::Mirror ? std::vector<std::string>{"component", "as"}
+                                           : std::vector<std::string>{"sepal", "petal", "sepals", "petals"};
+  Keys keys(*this, body, "a " + m.key, allowed);
+  const char* subject = op.kind == Operation::Kind::Arrange ? "sepal" : "component";
+  if (const JsonValue* c = keys.take(subject)) {
+    if (auto id = component_id(*c, std::string("\"") + subject + "\"")) op.component = *id, op.component_offset = c->offset;
+  } else {
+    error(body.offset, "operation " + std::to_string(index) + " needs the \"" + subject + "\" it applies to");
+  }
+  component_ = op.component;
+  auto degrees = [&](const char* key, double& out, double lo, double hi) {
+    const JsonValue* x = keys.take(key);
+    if (!x) return false;
+    if (auto deg = number(*x, std::string("\"") + key + "\"")) {
+      if (*deg >= lo && *deg <= hi) out = *deg;
+      else error(x->offset, std::string("\"") + key + "\" must be from " + message_number(lo) + " to " + message_number(hi) + " degrees");
+    }
+    return true;
+  };
+  if (op.kind == Operation::Kind::Rotate) {
+    const bool yaw = degrees("yaw", op.yaw, -360, 360), pitch = degrees("pitch", op.pitch, -360, 360);
+    if (const JsonValue* t = keys.take("trackball")) {
+      op.trackball_offset = t->offset;
+      if (yaw || pitch) error(t->offset, "a rotate is either \"yaw\" and \"pitch\" or a \"trackball\", not both");
+      if (expect(*t, JsonValue::Type::Object, "\"trackball\"")) {
+        Keys tk(*this, *t, "a trackball", {"from", "to"});
+        std::optional<Vec2> ends[2];
+        const char* names[2] = {"from", "to"};
+        for (int i = 0; i < 2; ++i) {
+          if (const JsonValue* p = tk.take(names[i])) ends[i] = point(*p, std::string("\"") + names[i] + "\"");
+          else error(t->offset, std::string("a trackball needs \"") + names[i] + "\", a point on the canvas");
+        }
+        tk.finish();
+        if (ends[0] && ends[1]) op.trackball = std::array<Vec2, 2>{*ends[0], *ends[1]};
+      }
+    } else if (!yaw && !pitch) {
+      error(body.offset, "a rotate needs \"yaw\", \"pitch\" (degrees) or a \"trackball\" drag");
+    }
+  } else if (op.kind == Operation::Kind::Mirror) {
+    if (const JsonValue* as = keys.take("as")) {
+      op.as_offset = as->offset;
+      if (auto id = component_id(*as, "\"as\"")) op.as = *id;
+    } else {
+      error(body.offset, "a mirror needs \"as\", the id of the mirrored copy");
+    }
+  } else {
+    if (const JsonValue* p = keys.take("petal")) {
+      if (auto id = component_id(*p, "\"petal\"")) op.petal = *id, op.petal_offset = p->offset;
+    } else {
+      error(body.offset, "an arrange needs the \"petal\" to place beside the sepals");
+    }
+    degrees("sepals", op.sepal_angle, 0, 180);
+    degrees("petals", op.petal_angle, 0, 180);
   }
   keys.finish();
   component_.clear();

@@ -46,6 +46,7 @@ std::string write_analysis_json(const Flower& flower) {
     c["id"] = part.id;
     c["surface"] = part.surface == SurfaceKind::ThreeStroke ? "three-stroke"
                    : part.surface == SurfaceKind::Profile   ? "profile"
+                   : part.surface == SurfaceKind::Inflated  ? "inflated"
                                                             : "cutout";
     c["outline_points"] = a.mesh.vertices.size();
     c["triangles"] = class_counts(a, false);

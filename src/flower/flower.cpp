@@ -13,7 +13,9 @@
 #include "geometry/mesh_normals.h"
 #include "geometry/polyline.h"
 #include "preprocess/outline.h"
+#include "flower/pose.h"
 #include "sculpt/fold.h"
+#include "surface/column.h"
 #include "surface/labellum.h"
 #include "surface/petal.h"
 #include "sculpt/snap.h"
@@ -330,15 +332,12 @@ Part new_part(const Component& c, SurfaceKind surface) {
   return part;
 }
 
-// A three-stroke petal or sepal (orchid paper section 3.3): a B-spline surface, laid on
-// its layer and snapped by its flat outline.
+// A three-stroke petal or sepal (orchid paper section 3.3): a B-spline surface whose
+// flat layout folds as a cutout does; the modifiers' warp is carried by the folds, as
+// each vertex's offset from its flat position turns with the sheet.
 std::optional<Part> build_three_stroke_part(const Document& doc, const Component& c, Problems& problems,
-                                            const std::vector<std::pair<std::size_t, const Operation*>>& ops) {
-  if (!ops.empty()) {
-    ops[0].second->problem(problems, ops[0].second->offset,
-                           "folds and creases on three-stroke parts are not supported by this version of orchidc yet");
-    return std::nullopt;
-  }
+                                            const std::vector<std::pair<std::size_t, const Operation*>>& ops,
+                                            double plane_z) {
   PetalSurface petal = build_petal(c.axis.points, c.left.points, c.right.points, c.modifiers);
   if (petal.outline.size() < 3 || !(signed_area(petal.outline) > 0) || !ring_is_simple(petal.outline)) {
     doc.problem(problems, c.axis.offset, c.id,
@@ -348,12 +347,13 @@ std::optional<Part> build_three_stroke_part(const Document& doc, const Component
   }
   Part part = new_part(c, SurfaceKind::ThreeStroke);
   part.analysis = analyze_folds(petal.outline, doc.head);
-  part.flat.vertices.clear();
-  for (const Vec3& p : petal.flat.positions) part.flat.vertices.push_back({p.x, p.y});
-  part.flat.triangles = petal.flat.triangles;
-  part.mesh = petal.mesh;
-  const double plane_z = c.layer * kLayerGapMetres / metres_per_unit(doc.units);
+  part.flat = std::move(petal.layout);
+  part.mesh = std::move(petal.mesh);
   for (Vec3& p : part.mesh.positions) p.z += plane_z;
+  if (!ops.empty()) {
+    if (!apply_operations(ops, part, plane_z, problems)) return std::nullopt;
+    recompute_normals(part.mesh);
+  }
   if (c.snap) {
     const Vec2 t = snap_translation(petal.outline, doc.head);
     for (Vec3& p : part.mesh.positions) p = {p.x + t.x, p.y + t.y, p.z};
@@ -364,7 +364,7 @@ std::optional<Part> build_three_stroke_part(const Document& doc, const Component
 // A labellum built from its profile (orchid paper section 3.4): not flat, so it takes
 // poses, not folds (DESIGN.md section 3).
 std::optional<Part> build_profile_part(const Document& doc, const Component& c, Problems& problems,
-                                       const std::vector<std::pair<std::size_t, const Operation*>>& ops) {
+                                       const std::vector<std::pair<std::size_t, const Operation*>>& ops, double plane_z) {
   if (!ops.empty()) {
     ops[0].second->problem(problems, ops[0].second->offset,
                            "a labellum built from its profile is not flat and cannot be folded (draw it as an "
@@ -379,28 +379,20 @@ std::optional<Part> build_profile_part(const Document& doc, const Component& c, 
   }
   Part part = new_part(c, SurfaceKind::Profile);
   part.mesh = build_labellum(c.profile.points, c.ripple_height, c.ripple_count);
-  const double plane_z = c.layer * kLayerGapMetres / metres_per_unit(doc.units);
   for (Vec3& p : part.mesh.positions) p.z += plane_z;
   if (c.snap) {
-    // The point of the profile nearest the head goes onto it.
-    Vec2 nearest = c.profile.points[0];
-    for (std::size_t i = 0; i + 1 < c.profile.points.size(); ++i) {
-      const Vec2 a = c.profile.points[i], b = c.profile.points[i + 1];
-      const double len2 = dot(b - a, b - a);
-      const double t = len2 > 0 ? std::clamp(dot(doc.head - a, b - a) / len2, 0.0, 1.0) : 0.0;
-      const Vec2 q = a + (b - a) * t;
-      if (distance(q, doc.head) < distance(nearest, doc.head)) nearest = q;
-    }
-    const Vec2 t = doc.head - nearest;
+    // The profile closed across its top bounds the labellum seen from the front: its
+    // point nearest the head goes onto the head (nothing moves when the head is inside).
+    const Vec2 t = snap_translation(c.profile.points, doc.head);
     for (Vec3& p : part.mesh.positions) p = {p.x + t.x, p.y + t.y, p.z};
   }
   return part;
 }
 
 std::optional<Part> build_part(const Document& doc, const Component& c, Problems& problems, const BuildLimits& limits,
-                               const std::vector<std::pair<std::size_t, const Operation*>>& ops) {
-  if (c.surface == SurfaceKind::ThreeStroke) return build_three_stroke_part(doc, c, problems, ops);
-  if (c.surface == SurfaceKind::Profile) return build_profile_part(doc, c, problems, ops);
+                               const std::vector<std::pair<std::size_t, const Operation*>>& ops, double plane_z) {
+  if (c.surface == SurfaceKind::ThreeStroke) return build_three_stroke_part(doc, c, problems, ops, plane_z);
+  if (c.surface == SurfaceKind::Profile) return build_profile_part(doc, c, problems, ops, plane_z);
   auto fail = [&](std::size_t offset, std::string message) {
     doc.problem(problems, offset, c.id, std::move(message));
     return std::nullopt;
@@ -448,7 +440,23 @@ std::optional<Part> build_part(const Document& doc, const Component& c, Problems
   Part part = new_part(c, SurfaceKind::Cutout);
   part.flat = build_cutout_surface(outline.ring, outline.spacing);
   part.analysis = analyze_folds(outline.ring, doc.head);
-  const double plane_z = c.layer * kLayerGapMetres / metres_per_unit(doc.units);
+  if (c.kind == ComponentKind::Column) {
+    // A closed body, not a sheet: it takes poses, not folds (DESIGN.md section 3).
+    if (!ops.empty()) {
+      ops[0].second->problem(problems, ops[0].second->offset,
+                             "a column is a body inflated from its outline, not a flat sheet, and cannot be folded");
+      return std::nullopt;
+    }
+    part.surface = SurfaceKind::Inflated;
+    part.mesh = build_column(part.flat, part.analysis, plane_z);
+    part.flat = {};
+    part.analysis = {};
+    if (c.snap) {
+      const Vec2 t = snap_translation(outline.ring, doc.head);
+      for (Vec3& p : part.mesh.positions) p = {p.x + t.x, p.y + t.y, p.z};
+    }
+    return part;
+  }
   part.mesh = lay_flat(part.flat, plane_z);
   if (!ops.empty()) {
     if (!apply_operations(ops, part, plane_z, problems)) return std::nullopt;
@@ -461,6 +469,156 @@ std::optional<Part> build_part(const Document& doc, const Component& c, Problems
   return part;
 }
 
+// Where each part comes from: a component of the document, or a copy made by a mirror
+// or an arrange.
+struct Origin {
+  std::string source;           // the component the part was built from
+  const Operation* made_by = nullptr;
+  int layer = 0;
+};
+
+// Checks every operation's names in order, as the copies appear: each names a part that
+// exists by then, a copy's id is new, and folds and creases (which shape a flat layout)
+// name a component of the document not yet copied. Returns the parts in the order they
+// appear, or nullopt.
+std::optional<std::vector<std::pair<std::string, Origin>>> check_names(const Document& doc,
+                                                                       const std::vector<const Operation*>& all,
+                                                                       Problems& problems) {
+  std::vector<std::pair<std::string, Origin>> parts;
+  for (const Component& c : doc.components) parts.push_back({c.id, Origin{c.id, nullptr, c.layer}});
+  auto find = [&](const std::string& id) -> Origin* {
+    for (auto& [name, origin] : parts)
+      if (name == id) return &origin;
+    return nullptr;
+  };
+  std::vector<std::string> copied;  // sources of copies so far
+  bool ok = true;
+  auto known = [&](const Operation& op, const std::string& id, std::size_t at) -> Origin* {
+    if (Origin* o = find(id)) return o;
+    std::string ids;
+    for (const auto& part : parts) ids += (ids.empty() ? "'" : ", '") + part.first + "'";
+    op.problem(problems, at, "no component '" + id + "' in the document (it has " + ids + ")");
+    ok = false;
+    return nullptr;
+  };
+  auto make = [&](const Operation& op, const std::string& id, std::size_t at, const Origin& source) {
+    if (find(id)) {
+      op.problem(problems, at, "there is already a component '" + id + "': give the copy another id");
+      ok = false;
+      return;
+    }
+    copied.push_back(source.source);
+    parts.push_back({id, Origin{source.source, &op, source.layer}});
+  };
+  for (const Operation* op : all) {
+    Origin* subject = known(*op, op->component, op->component_offset);
+    if (!subject) continue;
+    if (op->shapes()) {
+      if (subject->made_by) {
+        op->problem(problems, op->component_offset,
+                    "'" + op->component + "' is a copy of '" + subject->source + "': fold or crease '" + subject->source +
+                        "' before it is copied, and the copy has the fold too");
+        ok = false;
+      } else if (std::find(copied.begin(), copied.end(), op->component) != copied.end()) {
+        op->problem(problems, op->component_offset,
+                    "'" + op->component + "' was copied by an earlier mirror or arrange: list its folds and creases "
+                    "before that, so the copies have them too");
+        ok = false;
+      }
+    } else if (op->kind == Operation::Kind::Mirror) {
+      const Origin source = *subject;
+      make(*op, op->as, op->as_offset, source);
+    } else if (op->kind == Operation::Kind::Arrange) {
+      const Origin sepal = *subject;
+      Origin* petal = known(*op, op->petal, op->petal_offset);
+      if (!petal) continue;
+      const Origin petal_origin = *petal;
+      make(*op, op->component + "-left", op->component_offset, sepal);
+      make(*op, op->component + "-right", op->component_offset, sepal);
+      make(*op, op->petal + "-right", op->petal_offset, petal_origin);
+    }
+  }
+  if (!ok) return std::nullopt;
+  return parts;
+}
+
+// Each part's plane: its layer's, and within a layer the parts in the order they appear,
+// a fraction of the gap apart, so that no two flat parts share a plane (onion skin,
+// sculpture paper section 8.2, with no z-fighting where they overlap).
+std::vector<double> plane_heights(const std::vector<std::pair<std::string, Origin>>& parts, double metres_per_unit) {
+  std::vector<double> z(parts.size());
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    std::size_t rank = 0, count = 0;
+    for (std::size_t j = 0; j < parts.size(); ++j)
+      if (parts[j].second.layer == parts[i].second.layer) rank += j < i, ++count;
+    z[i] = (parts[i].second.layer + static_cast<double>(rank) / static_cast<double>(count)) * kLayerGapMetres / metres_per_unit;
+  }
+  return z;
+}
+
+// The poses, in order, on the built parts: rotations about the head, and copies.
+bool apply_poses(const std::vector<const Operation*>& all, const std::vector<std::pair<std::string, Origin>>& names,
+                 const std::vector<double>& planes, Flower& flower, Problems& problems) {
+  const Vec3 pivot{flower.head.x, flower.head.y, 0};
+  auto index_of = [&](const std::string& id) {
+    for (std::size_t i = 0; i < flower.parts.size(); ++i)
+      if (flower.parts[i].id == id) return i;
+    return flower.parts.size();
+  };
+  auto plane_of = [&](const std::string& id) {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i].first == id) return planes[i];
+    return 0.0;
+  };
+  // A copy of a part, under its own id, moved onto its own plane.
+  auto add_copy = [&](Part copy, const std::string& id) {
+    const double dz = plane_of(id) - plane_of(copy.id);
+    for (Vec3& p : copy.mesh.positions) p.z += dz;
+    copy.id = id;
+    flower.parts.push_back(std::move(copy));
+  };
+  auto yaw_to = [&](Part& part, double degrees) {  // points the part at `degrees` from the canvas's +y, counter-clockwise
+    const Vec2 d = part_direction(part, flower.head);
+    const double now = std::atan2(-d.x, d.y) * 180 / M_PI;
+    rotate_part(part, pivot, axis_rotation({0, 0, 1}, (degrees - now) * M_PI / 180));
+  };
+  bool ok = true;
+  for (const Operation* op : all) {
+    if (op->shapes()) continue;
+    const std::size_t i = index_of(op->component);
+    if (op->kind == Operation::Kind::Rotate) {
+      Part& part = flower.parts[i];
+      if (op->trackball) {
+        double reach = 0;
+        for (const Vec3& p : part.mesh.positions) reach = std::max(reach, distance(Vec2{p.x, p.y}, flower.head));
+        const auto& [from, to] = *op->trackball;
+        rotate_part(part, pivot, trackball_rotation(from - flower.head, to - flower.head, reach));
+      } else if (auto r = yaw_pitch_rotation(part_direction(part, flower.head), op->yaw, op->pitch)) {
+        rotate_part(part, pivot, *r);
+      } else {
+        op->problem(problems, op->offset,
+                    "'" + part.id + "' is centred on the head, so a pitch has no direction to tip it in: use a \"trackball\"");
+        ok = false;
+      }
+    } else if (op->kind == Operation::Kind::Mirror) {
+      add_copy(mirrored_part(flower.parts[i], flower.head), op->as);
+    } else {
+      // The dorsal sepal points up; the lateral sepals and the petals stand their angles
+      // from it on either side, each right one the mirror of the left.
+      yaw_to(flower.parts[i], 0);
+      Part lateral = flower.parts[i];
+      yaw_to(lateral, op->sepal_angle);
+      Part right = mirrored_part(lateral, flower.head);
+      add_copy(std::move(lateral), op->component + "-left");
+      add_copy(std::move(right), op->component + "-right");
+      Part& petal = flower.parts[index_of(op->petal)];
+      yaw_to(petal, op->petal_angle);
+      add_copy(mirrored_part(petal, flower.head), op->petal + "-right");
+    }
+  }
+  return ok;
+}
+
 }  // namespace
 
 std::optional<Flower> build_flower(const Document& doc, Problems& problems, BuildLimits limits,
@@ -469,34 +627,26 @@ std::optional<Flower> build_flower(const Document& doc, Problems& problems, Buil
   flower.name = doc.name;
   flower.units = doc.units;
   flower.head = doc.head;
-  bool ok = true;
-  // Every operation names a component of the document.
   std::vector<const Operation*> all;
   for (const Operation& op : doc.operations) all.push_back(&op);
   for (const Operation& op : extra) all.push_back(&op);
-  for (const Operation* op : all) {
-    const bool known = std::any_of(doc.components.begin(), doc.components.end(),
-                                   [&](const Component& c) { return c.id == op->component; });
-    if (!known) {
-      std::string ids;
-      for (const Component& c : doc.components) ids += (ids.empty() ? "'" : ", '") + c.id + "'";
-      op->problem(problems, op->component_offset, "no component '" + op->component + "' in the document (it has " + ids + ")");
-      ok = false;
-    }
-  }
-  if (!ok) return std::nullopt;
-  for (const Component& c : doc.components) {
+  const auto names = check_names(doc, all, problems);
+  if (!names) return std::nullopt;
+  const std::vector<double> planes = plane_heights(*names, metres_per_unit(doc.units));
+  bool ok = true;
+  for (std::size_t k = 0; k < doc.components.size(); ++k) {
+    const Component& c = doc.components[k];
     std::vector<std::pair<std::size_t, const Operation*>> ops;
     for (std::size_t i = 0; i < all.size(); ++i)
-      if (all[i]->component == c.id) ops.push_back({i, all[i]});
-    auto part = build_part(doc, c, problems, limits, ops);
+      if (all[i]->shapes() && all[i]->component == c.id) ops.push_back({i, all[i]});
+    auto part = build_part(doc, c, problems, limits, ops, planes[k]);
     if (!part) {
       ok = false;
       continue;
     }
     flower.parts.push_back(std::move(*part));
   }
-  if (!ok) return std::nullopt;
+  if (!ok || !apply_poses(all, *names, planes, flower, problems)) return std::nullopt;
   return flower;
 }
 

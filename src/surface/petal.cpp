@@ -60,21 +60,62 @@ PetalSurface build_petal(const std::vector<Vec2>& axis, const std::vector<Vec2>&
     }
   }
   PetalSurface out{BSplineSurface(rows, columns, net).clamped(), {}, {}, {}};
-  out.flat = BSplineSurface(rows, columns, flat_net).clamped().tessellate(resolution, resolution);
-  out.mesh = out.surface.tessellate(resolution, resolution);
-  // The flat boundary: the right edge (u = 1) from base to tip, the left (u = 0) back,
-  // which is counter-clockwise for a left stroke drawn on the axis's left.
-  const std::size_t w = resolution + 1;
-  for (std::size_t j = 0; j <= resolution; ++j) {
-    const Vec3 p = out.flat.positions[j * w + resolution];
-    out.outline.push_back({p.x, p.y});
+  const Mesh3 flat = BSplineSurface(rows, columns, flat_net).clamped().tessellate(resolution, resolution);
+  const Mesh3 warped = out.surface.tessellate(resolution, resolution);
+  // The flat layout as a paper cutout (FlatMesh: the ring first), so that the fold
+  // analysis and folds of a cutout apply to it unchanged. The grid's base and tip rows
+  // collapse to one point each (both edges start and end on the axis) and are welded;
+  // the ring is the right edge (u = 1) from base to tip, then the left edge (u = 0)
+  // back: counter-clockwise for a left stroke drawn on the axis's left.
+  const auto n = static_cast<std::uint32_t>(resolution), w = n + 1;
+  auto index = [n](std::uint32_t j, std::uint32_t i) -> std::uint32_t {
+    if (j == 0) return 0;
+    if (j == n) return n;
+    if (i == n) return j;
+    if (i == 0) return 2 * n - j;
+    return 2 * n + (j - 1) * (n - 1) + (i - 1);
+  };
+  const std::size_t count = 2 * static_cast<std::size_t>(n) + static_cast<std::size_t>(n - 1) * (n - 1);
+  out.layout.vertices.resize(count);
+  out.layout.boundary_count = 2 * static_cast<std::size_t>(n);
+  out.mesh.positions.resize(count);
+  out.mesh.normals.resize(count);
+  out.mesh.uvs.resize(count);
+  for (std::uint32_t j = 0; j <= n; ++j)
+    for (std::uint32_t i = 0; i <= n; ++i) {
+      const std::uint32_t from = j * w + i, to = index(j, i);
+      const bool edge = j == 0 || j == n;  // the welded base or tip: its right-edge copy speaks for it
+      if (edge && i != n) continue;
+      out.layout.vertices[to] = {flat.positions[from].x, flat.positions[from].y};
+      out.mesh.positions[to] = warped.positions[from];
+      out.mesh.normals[to] = warped.normals[from];
+      out.mesh.uvs[to] = warped.uvs[from];
+    }
+  for (std::uint32_t j = 0; j < n; ++j)
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const std::uint32_t a = index(j, i), b = index(j, i + 1), c = index(j + 1, i), d = index(j + 1, i + 1);
+      for (Triangle t : {Triangle{a, b, d}, Triangle{a, d, c}})
+        if (t[0] != t[1] && t[1] != t[2] && t[2] != t[0]) out.layout.triangles.push_back(t);
+    }
+  out.outline.assign(out.layout.vertices.begin(), out.layout.vertices.begin() + static_cast<std::ptrdiff_t>(n) * 2);
+  // Edges drawn on the wrong sides make a clockwise sheet, facing away: turned over, so
+  // the layout is counter-clockwise as a cutout's is (the ring keeps its first vertex).
+  if (signed_area(out.outline) < 0) {
+    std::reverse(out.outline.begin() + 1, out.outline.end());
+    std::vector<std::uint32_t> ring_map(count);
+    for (std::uint32_t k = 0; k < count; ++k) ring_map[k] = k == 0 || k >= 2 * n ? k : 2 * n - k;
+    auto remap = [&](auto& values) {
+      auto copy = values;
+      for (std::uint32_t k = 0; k < count; ++k) values[ring_map[k]] = copy[k];
+    };
+    remap(out.layout.vertices);
+    remap(out.mesh.positions);
+    remap(out.mesh.normals);
+    remap(out.mesh.uvs);
+    for (Triangle& t : out.layout.triangles) t = {ring_map[t[0]], ring_map[t[2]], ring_map[t[1]]};
+    for (Vec3& normal : out.mesh.normals) normal = normal * -1;
   }
-  for (std::size_t j = resolution + 1; j-- > 0;) {
-    const Vec3 p = out.flat.positions[j * w];
-    out.outline.push_back({p.x, p.y});
-  }
-  remove_repeated_points(out.outline);
-  if (signed_area(out.outline) < 0) std::reverse(out.outline.begin(), out.outline.end());
+  out.mesh.triangles = out.layout.triangles;
   return out;
 }
 

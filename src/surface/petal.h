@@ -13,9 +13,9 @@ namespace orchid {
 
 struct PetalSurface {
   BSplineSurface surface;       // clamped: it reaches the net's boundary
-  std::vector<Vec2> outline;    // the flat (unwarped) boundary, counter-clockwise
-  Mesh3 flat;                   // the unwarped surface, tessellated (z = 0)
-  Mesh3 mesh;                   // the warped one, tessellated the same way
+  FlatMesh layout;              // the unwarped surface as a flat cutout: the ring first, counter-clockwise
+  std::vector<Vec2> outline;    // that ring
+  Mesh3 mesh;                   // the warped surface, vertex for vertex and triangle for triangle the layout
 };
 
 // The control net has `rows` rows from base to tip and `columns` (odd) across: the

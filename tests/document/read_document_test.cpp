@@ -141,8 +141,32 @@ TEST(ReadDocument, ReportsEveryProblemNotJustTheFirst) {
 
 TEST(ReadDocument, SaysWhatIsNotSupportedYet) {
   const Problem p = only_problem(R"({"format": "orchid/1", "components": [
-      {"id": "c", "kind": "column", "outline": [[0,0],[1,0],[0,1]]}]})");
+      {"id": "c", "kind": "column", "outline": [[0,0],[1,0],[0,1]], "material": {"bump": {"from": "texture"}}}]})");
   EXPECT_NE(p.message.find("not supported"), std::string::npos);
+}
+
+TEST(ReadDocument, ReadsPosesWithTheirDefaults) {
+  Problems problems;
+  auto doc = read(R"({"format": "orchid/1", "components": [
+      {"id": "c", "kind": "column", "outline": [[0,0],[1,0],[0,1]]},
+      {"id": "s", "kind": "sepal", "outline": [[0,0],[1,0],[0,1]]}, {"id": "p", "kind": "petal", "outline": [[0,0],[1,0],[0,1]]}],
+    "operations": [{"rotate": {"component": "c", "yaw": 10}}, {"rotate": {"component": "s", "trackball": {"from": [1, 2], "to": [3, 4]}}},
+                   {"mirror": {"component": "p", "as": "q"}}, {"arrange": {"sepal": "s", "petal": "p", "petals": 70}}]})",
+                  problems);
+  ASSERT_TRUE(doc) << format_problem(problems.list().at(0));
+  const auto& ops = doc->operations;
+  ASSERT_EQ(ops.size(), 4u);
+  EXPECT_EQ(ops[0].kind, Operation::Kind::Rotate);
+  EXPECT_EQ(ops[0].yaw, 10);
+  EXPECT_EQ(ops[0].pitch, 0);
+  ASSERT_TRUE(ops[1].trackball.has_value());
+  EXPECT_EQ((*ops[1].trackball)[1], (Vec2{3, 4}));
+  EXPECT_EQ(ops[2].as, "q");
+  EXPECT_EQ(ops[3].component, "s");
+  EXPECT_EQ(ops[3].petal, "p");
+  EXPECT_EQ(ops[3].sepal_angle, 125);
+  EXPECT_EQ(ops[3].petal_angle, 70);
+  EXPECT_EQ(doc->components[0].kind, ComponentKind::Column);
 }
 
 TEST(ReadDocument, ReadsALabellumProfileWithItsRipple) {

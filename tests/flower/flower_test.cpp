@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "document/read_document.h"
 #include "mesh_checks.h"
 
@@ -53,6 +55,37 @@ TEST(BuildFlower, GivesEveryVertexAUnitNormalTowardTheViewerAndAUvInTheUnitSquar
     EXPECT_LE(m.uvs[i].y, 1);
   }
   EXPECT_TRUE(test::is_manifold_disk(flower->parts[0].flat));
+}
+
+TEST(BuildFlower, InflatesAColumnIntoAClosedBodyInFrontOfItsLayer) {
+  Problems problems;
+  auto flower = build(R"({"format": "orchid/1", "head": [0, 0], "components": [
+    {"id": "c", "kind": "column", "outline": [[-2, 1], [2, 1], [2.5, 5], [0, 8], [-2.5, 5]]}]})", problems);
+  ASSERT_TRUE(flower) << format_problem(problems.list().at(0));
+  const Part& c = flower->parts[0];
+  EXPECT_EQ(c.surface, SurfaceKind::Inflated);
+  EXPECT_EQ(c.layer, 3);
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+  for (const Triangle& t : c.mesh.triangles)
+    for (int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
+  for (const auto& [edge, n] : directed) {  // closed: every edge once each way
+    EXPECT_EQ(n, 1);
+    EXPECT_EQ(directed.count({edge.second, edge.first}), 1u);
+  }
+  double lo = INFINITY, hi = -INFINITY, ymin = INFINITY;
+  for (const Vec3& p : c.mesh.positions) lo = std::min(lo, p.z), hi = std::max(hi, p.z), ymin = std::min(ymin, p.y);
+  const double plane = 3 * kLayerGapMetres / 0.001;
+  EXPECT_GT(hi - plane, 1.5);           // rounded toward the viewer, about its half-width
+  EXPECT_LT(plane - lo, 0.5 * (hi - plane));  // a flatter back
+  EXPECT_NEAR(ymin, 0, 1e-9);           // snapped: its base on the head
+  Problems fold_problems;
+  auto doc = read_document(SourceFile("f.json", R"({"format": "orchid/1", "components": [
+    {"id": "c", "kind": "column", "outline": [[-2, 1], [2, 1], [2.5, 5], [0, 8], [-2.5, 5]]}],
+    "operations": [{"fold": {"component": "c", "at": [0, 4], "angle": 10}}]})"), fold_problems);
+  ASSERT_TRUE(doc);
+  EXPECT_FALSE(build_flower(*doc, fold_problems));
+  ASSERT_EQ(fold_problems.size(), 1u);
+  EXPECT_NE(fold_problems.list()[0].message.find("cannot be folded"), std::string::npos);
 }
 
 TEST(BuildFlower, PlacesASelfCrossingOutlineAtTheOffendingPoint) {
@@ -240,6 +273,45 @@ TEST(Operations, RefuseCreasesThatCrossAGapOrOnlyTouchACorner) {
   EXPECT_FALSE(build(corner, p2));
   ASSERT_EQ(p2.size(), 1u);
   EXPECT_NE(p2.list()[0].message.find("crosses the outline 1 times"), std::string::npos) << p2.list()[0].message;
+}
+
+// A sepal from three strokes, cupped by a modifier, with and without a crease across it.
+std::string three_stroke_sepal(const std::string& operations) {
+  return R"({"format": "orchid/1", "head": [0, 0], "components": [
+    {"id": "s", "kind": "sepal", "snap": false, "axis": [[0, 4], [0, 40]],
+     "left": [[0, 4], [-9, 16], [-8, 30], [0, 40]], "right": [[0, 4], [9, 16], [8, 30], [0, 40]],
+     "modifiers": [{"across": 0.5, "curve": [[-1, 2], [0, 0], [1, 2]]}]}],
+    "operations": [)" + operations + "]}";
+}
+
+TEST(Operations, FoldAThreeStrokePartByItsFlatLayoutAndCarryItsWarp) {
+  Problems problems;
+  auto plain = build(three_stroke_sepal(""), problems);
+  auto creased = build(three_stroke_sepal(
+      R"({"crease": {"component": "s", "line": [[-20, 25], [20, 25]], "side": [0, 35], "angle": 90}})"), problems);
+  ASSERT_TRUE(plain && creased) << format_problem(problems.list().at(0));
+  const Part &before = plain->parts[0], &after = creased->parts[0];
+  ASSERT_EQ(before.mesh.positions.size(), after.mesh.positions.size());
+  ASSERT_EQ(after.folds.size(), 1u);
+  const double plane = kLayerGapMetres / 0.001 * default_layer(ComponentKind::Sepal);
+  double tip_z = 0;
+  for (std::size_t i = 0; i < after.flat.vertices.size(); ++i) {
+    const Vec2 p = after.flat.vertices[i];
+    if (p.y < 24.9) {
+      EXPECT_EQ(after.mesh.positions[i], before.mesh.positions[i]);  // below the crease, untouched
+    }
+    if (p.y > 25.1) {
+      // A hinge at 90 degrees: the flat distance past the crease becomes height, and the
+      // cup's lift (toward +z before) now points back down the axis, toward -y.
+      const Vec3 q = after.mesh.positions[i], lifted = before.mesh.positions[i];
+      EXPECT_NEAR(q.z - plane, p.y - 25, 1e-9);
+      EXPECT_NEAR(q.y, 25 - (lifted.z - plane), 1e-9);
+      EXPECT_NEAR(q.x, lifted.x, 1e-9);
+    }
+    tip_z = std::max(tip_z, after.mesh.positions[i].z - plane);
+  }
+  EXPECT_NEAR(tip_z, 15, 1e-6);  // the tip, 15 past the crease, stands straight up
+  for (const Vec3& n : after.mesh.normals) EXPECT_NEAR(length(n), 1, 1e-9);
 }
 
 TEST(Operations, CreaseLiftsTheSideAsAHinge) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "geometry/polyline.h"
 
@@ -58,6 +59,51 @@ TEST(BuildPetal, CurlsAlongTheAxis) {
   EXPECT_NEAR(p.surface.point(0.5, 0).z, 0, 1e-9);
   EXPECT_NEAR(p.surface.point(0.5, 1).z, 1, 1e-9);  // the tip is clamped to the curve's end
   EXPECT_GT(p.surface.point(0.5, 0.7).z, 2);
+}
+
+TEST(BuildPetal, LaysItsSheetOutAsACutoutWithTheRingFirst) {
+  Modifier cup;
+  cup.kind = Modifier::Kind::Across;
+  cup.curve = {{-1, 2}, {0, 0}, {1, 2}};
+  const PetalSurface p = build_petal(kAxis, kLeft, kRight, {cup}, 12, 7, 20);
+  const FlatMesh& flat = p.layout;
+  ASSERT_EQ(flat.boundary_count, 40u);  // both edges, the base and tip welded
+  ASSERT_EQ(flat.vertices.size(), 40u + 19u * 19u);
+  ASSERT_EQ(p.mesh.positions.size(), flat.vertices.size());
+  EXPECT_EQ(p.mesh.triangles, flat.triangles);
+  for (std::size_t i = 0; i < flat.boundary_count; ++i) EXPECT_EQ(p.outline[i], flat.vertices[i]);
+  EXPECT_GT(signed_area(p.outline), 0);
+  // Every triangle counter-clockwise in the layout; the warp only lifts, vertex for vertex.
+  double area = 0;
+  for (const Triangle& t : flat.triangles) {
+    const double a = cross(flat.vertices[t[1]] - flat.vertices[t[0]], flat.vertices[t[2]] - flat.vertices[t[0]]) / 2;
+    EXPECT_GT(a, 0);
+    area += a;
+  }
+  EXPECT_NEAR(area, signed_area(p.outline), 1e-9 * area);
+  for (std::size_t i = 0; i < flat.vertices.size(); ++i) {
+    EXPECT_NEAR(p.mesh.positions[i].x, flat.vertices[i].x, 1e-12);
+    EXPECT_NEAR(p.mesh.positions[i].y, flat.vertices[i].y, 1e-12);
+  }
+  // Each edge of the ring is used by one triangle, each inner edge by two: one sheet.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+  for (const Triangle& t : flat.triangles)
+    for (int k = 0; k < 3; ++k) ++uses[std::minmax(t[k], t[(k + 1) % 3])];
+  for (const auto& [edge, n] : uses) {
+    const bool ring = edge.second < flat.boundary_count &&
+                      (edge.second - edge.first == 1 || (edge.first == 0 && edge.second == flat.boundary_count - 1));
+    EXPECT_EQ(n, ring ? 1 : 2) << edge.first << "-" << edge.second;
+  }
+}
+
+TEST(BuildPetal, TurnsOverASheetWhoseEdgesAreDrawnOnTheWrongSides) {
+  const PetalSurface p = build_petal(kAxis, kRight, kLeft, {});
+  EXPECT_GT(signed_area(p.outline), 0);
+  for (const Triangle& t : p.layout.triangles) {
+    const auto& v = p.layout.vertices;
+    EXPECT_GT(cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]), 0);
+  }
+  for (const Vec3& n : p.mesh.normals) EXPECT_NEAR(n.z, 1, 1e-9);
 }
 
 }  // namespace

@@ -1,0 +1,50 @@
+// Posing parts about the flower head (sculpture paper section 8.3): rotations that never
+// twist a part about its own length, the virtual trackball for those who want every
+// rotation, and the mirror copy that gives the flower its bilateral symmetry (section 8).
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "flower/flower.h"
+#include "geometry/vec.h"
+
+namespace orchid {
+
+// A rotation as a 3x3 matrix (rows), applied to column vectors.
+struct Rotation {
+  std::array<Vec3, 3> rows{Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
+  Vec3 operator()(Vec3 v) const { return {dot(rows[0], v), dot(rows[1], v), dot(rows[2], v)}; }
+  Rotation operator*(const Rotation& o) const;  // this after o
+};
+
+// By `radians` about the unit `axis`, right-handed (Rodrigues' formula).
+Rotation axis_rotation(Vec3 axis, double radians);
+
+// Where a part points from the head, in the flower's face: the mean of its vertices,
+// less the head, in canvas x and y. Zero for a part centred on the head.
+Vec2 part_direction(const Part& part, Vec2 head);
+
+// Yaw swings a part round the head in the flower's face (about the view axis, positive
+// counter-clockwise as the viewer sees it); pitch then tips it toward the viewer (about
+// the line through the head across its direction). Together they are the azimuth and
+// elevation of a camera without roll: the part never turns about its own length, the
+// "twist" section 8.3 leaves out. nullopt when a pitch is asked of a part with no
+// direction (centred on the head).
+std::optional<Rotation> yaw_pitch_rotation(Vec2 direction, double yaw_degrees, double pitch_degrees);
+
+// The virtual trackball (section 8.3's "power feature"; Bell's form): `from` and `to`,
+// relative to the head, lie on a ball of `radius` about it, or beyond its rim on the
+// hyperbolic sheet that joins it smoothly; the rotation takes the one to the other.
+Rotation trackball_rotation(Vec2 from, Vec2 to, double radius);
+
+// Turns the posed surface about `pivot`; the flat layout and its analysis are the part's
+// own and do not move.
+void rotate_part(Part& part, Vec3 pivot, const Rotation& rotation);
+
+// The part mirrored about the vertical line x = head.x, posed surface and flat layout
+// alike, turned so that its triangles and ring stay counter-clockwise, with its own fold
+// analysis. Its fold records stay with the original.
+Part mirrored_part(const Part& part, Vec2 head);
+
+}  // namespace orchid

@@ -1,0 +1,215 @@
+#include "flower/pose.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "document/read_document.h"
+
+namespace orchid {
+namespace {
+
+void expect_near(Vec3 a, Vec3 b, double tolerance = 1e-12) {
+  EXPECT_NEAR(a.x, b.x, tolerance);
+  EXPECT_NEAR(a.y, b.y, tolerance);
+  EXPECT_NEAR(a.z, b.z, tolerance);
+}
+
+TEST(YawPitch, SwingsRoundTheHeadThenTipsTowardTheViewer) {
+  const Rotation yaw = *yaw_pitch_rotation({1, 0}, 90, 0);
+  expect_near(yaw({1, 0, 0}), {0, 1, 0});  // counter-clockwise, as the viewer sees it
+  const Rotation both = *yaw_pitch_rotation({1, 0}, 90, 30);
+  expect_near(both({1, 0, 0}), {0, std::cos(M_PI / 6), std::sin(M_PI / 6)});
+}
+
+TEST(YawPitch, NeverTwistsAPartAboutItsLength) {
+  // The line across a part, in the flower's face, stays in it: the part keeps its width
+  // facing the viewer whatever the yaw and pitch (section 8.3's "width-wise rotation").
+  for (double heading : {0.0, 0.7, 2.0, 3.5, 5.1})
+    for (double yaw : {-150.0, -20.0, 0.0, 45.0, 170.0})
+      for (double pitch : {-70.0, -5.0, 25.0, 89.0}) {
+        const Vec2 d{std::cos(heading), std::sin(heading)};
+        const Rotation r = *yaw_pitch_rotation(d * 3.0, yaw, pitch);
+        const Vec3 across = r({-d.y, d.x, 0}), along = r({d.x, d.y, 0});
+        EXPECT_NEAR(across.z, 0, 1e-12);
+        EXPECT_NEAR(along.z, std::sin(pitch * M_PI / 180), 1e-12);
+        EXPECT_NEAR(dot(across, along), 0, 1e-12);
+      }
+}
+
+TEST(YawPitch, HasNoPitchDirectionForAPartCentredOnTheHead) {
+  EXPECT_FALSE(yaw_pitch_rotation({0, 0}, 0, 10).has_value());
+  EXPECT_TRUE(yaw_pitch_rotation({0, 0}, 10, 0).has_value());
+}
+
+TEST(Trackball, TurnsThePointUnderTheDragOntoTheDragsEnd) {
+  const double r = 10;
+  // From the ball's pole to halfway out: 30 degrees about +y.
+  const Rotation t = trackball_rotation({0, 0}, {5, 0}, r);
+  expect_near(t({0, 0, 1}), {0.5, 0, std::sqrt(3.0) / 2});
+  expect_near(t({0, 1, 0}), {0, 1, 0});
+  // No drag, no turn.
+  expect_near(trackball_rotation({3, 4}, {3, 4}, r)({1, 2, 3}), {1, 2, 3});
+  // The ball and Bell's sheet meet at r / sqrt 2: no jump in the turn across it.
+  const double rim = r / std::sqrt(2.0);
+  const Vec3 inside = trackball_rotation({0, 0}, {rim - 1e-7, 0}, r)({0, 0, 1});
+  const Vec3 outside = trackball_rotation({0, 0}, {rim + 1e-7, 0}, r)({0, 0, 1});
+  EXPECT_NEAR(length(inside - outside), 0, 1e-6);
+  // Far beyond the rim the turn nears, but never reaches, 90 degrees.
+  EXPECT_GT(trackball_rotation({0, 0}, {1e6, 0}, r)({0, 0, 1}).x, 0.999);
+}
+
+std::optional<Flower> build(const std::string& text, Problems& problems) {
+  auto doc = read_document(SourceFile("f.json", text), problems);
+  if (!doc) return std::nullopt;
+  return build_flower(*doc, problems);
+}
+
+const char* kParts = R"({"format": "orchid/1", "head": [1, 2], "components": [
+  {"id": "s", "kind": "sepal", "detail": 1, "outline": [[4, -1], [14, 0], [20, 3], [14, 6], [5, 4]]},
+  {"id": "p", "kind": "petal", "detail": 1, "outline": [[-3, -2], [-16, -3], [-22, 1], [-12, 5], [-2, 1]]},
+  {"id": "lip", "kind": "labellum", "profile": [[-4, -1], [-4, -7], [0, -9], [4, -7], [4, -1]]}],
+  "operations": [)";
+
+std::optional<Flower> with_ops(const std::string& ops, Problems& problems) {
+  return build(std::string(kParts) + ops + "]}", problems);
+}
+
+const Part& part_named(const Flower& f, const std::string& id) {
+  for (const Part& p : f.parts)
+    if (p.id == id) return p;
+  ADD_FAILURE() << "no part " << id;
+  return f.parts.at(0);
+}
+
+double heading(const Part& part, Vec2 head) {  // degrees from +y, counter-clockwise
+  const Vec2 d = part_direction(part, head);
+  return std::atan2(-d.x, d.y) * 180 / M_PI;
+}
+
+TEST(Mirror, CopiesThePartAboutTheHeadsVerticalAndKeepsItCounterClockwise) {
+  Problems problems;
+  auto f = with_ops(R"({"mirror": {"component": "s", "as": "s2"}}, {"mirror": {"component": "s2", "as": "s3"}})", problems);
+  ASSERT_TRUE(f) << format_problem(problems.list().at(0));
+  const Part &s = part_named(*f, "s"), &s2 = part_named(*f, "s2"), &s3 = part_named(*f, "s3");
+  ASSERT_EQ(s2.mesh.positions.size(), s.mesh.positions.size());
+  for (std::size_t i = 0; i < s.mesh.positions.size(); ++i) {
+    // s's first ring vertex stays first; the rest of the ring runs backwards.
+    const std::size_t ring = s.flat.boundary_count;
+    const std::size_t j = i == 0 || i >= ring ? i : ring - i;
+    const Vec3 p = s.mesh.positions[i], q = s2.mesh.positions[j];
+    EXPECT_NEAR(q.x, 2 * 1.0 - p.x, 1e-12);
+    EXPECT_NEAR(q.y, p.y, 1e-12);
+    EXPECT_GT(q.z, p.z);  // the copy has a plane of its own, in front of the original's
+    EXPECT_NEAR(s2.mesh.normals[j].x, -s.mesh.normals[i].x, 1e-12);
+  }
+  for (const Triangle& t : s2.flat.triangles) {
+    const auto& v = s2.flat.vertices;
+    EXPECT_GT(cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]), 0);
+  }
+  for (const Triangle& t : s2.mesh.triangles) {  // faces the viewer still
+    const auto& v = s2.mesh.positions;
+    EXPECT_GT(cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]).z, 0);
+  }
+  EXPECT_EQ(s2.analysis.axes.size(), s.analysis.axes.size());
+  // Mirrored twice: the original's layout, vertex for vertex.
+  EXPECT_EQ(s3.flat.vertices.size(), s.flat.vertices.size());
+  for (std::size_t i = 0; i < s.flat.vertices.size(); ++i) {
+    EXPECT_NEAR(s3.flat.vertices[i].x, s.flat.vertices[i].x, 1e-12);
+    EXPECT_NEAR(s3.flat.vertices[i].y, s.flat.vertices[i].y, 1e-12);
+  }
+  EXPECT_EQ(s3.mesh.triangles, s.mesh.triangles);
+}
+
+TEST(Arrange, PlacesThreeSepalsAndTwoPetalsAtTheirAnglesRoundTheHead) {
+  Problems problems;
+  auto f = with_ops(R"({"arrange": {"sepal": "s", "petal": "p", "sepals": 130, "petals": 75}})", problems);
+  ASSERT_TRUE(f) << format_problem(problems.list().at(0));
+  ASSERT_EQ(f->parts.size(), 6u);
+  const Vec2 head = f->head;
+  EXPECT_NEAR(heading(part_named(*f, "s"), head), 0, 1e-9);
+  EXPECT_NEAR(heading(part_named(*f, "s-left"), head), 130, 1e-9);
+  EXPECT_NEAR(heading(part_named(*f, "s-right"), head), -130, 1e-9);
+  EXPECT_NEAR(heading(part_named(*f, "p"), head), 75, 1e-9);
+  EXPECT_NEAR(heading(part_named(*f, "p-right"), head), -75, 1e-9);
+  EXPECT_EQ(part_named(*f, "s-left").kind, ComponentKind::Sepal);
+  EXPECT_EQ(part_named(*f, "p-right").layer, part_named(*f, "p").layer);
+}
+
+TEST(Layers, GiveEveryPartItsOwnPlaneInLayerOrder) {
+  // Onion skin with no z-fighting: sepals behind petals behind the labellum, and within
+  // a layer (the copies too) each part a fraction of the gap in front of the last.
+  Problems problems;
+  auto f = with_ops(R"({"arrange": {"sepal": "s", "petal": "p"}})", problems);
+  ASSERT_TRUE(f);
+  std::vector<std::pair<int, double>> planes;  // layer, the plane of a flat part
+  for (const Part& part : f->parts) {
+    if (part.surface != SurfaceKind::Cutout) continue;
+    const double z = part.mesh.positions[0].z;
+    for (const Vec3& p : part.mesh.positions) EXPECT_EQ(p.z, z);
+    planes.push_back({part.layer, z});
+  }
+  ASSERT_EQ(planes.size(), 5u);
+  const double gap = kLayerGapMetres / metres_per_unit(f->units);
+  for (std::size_t i = 0; i < planes.size(); ++i)
+    for (std::size_t j = 0; j < planes.size(); ++j) {
+      if (i == j) continue;
+      EXPECT_GE(std::fabs(planes[i].second - planes[j].second), gap / 4 - 1e-12);
+      if (planes[i].first < planes[j].first) {
+        EXPECT_LT(planes[i].second, planes[j].second);
+      }
+    }
+}
+
+TEST(Rotate, TurnsAPartAboutTheHeadAndLeavesTheOthers) {
+  Problems problems;
+  auto still = with_ops("", problems);
+  auto turned = with_ops(R"({"rotate": {"component": "s", "yaw": 30, "pitch": 40}})", problems);
+  ASSERT_TRUE(still && turned);
+  const Part &a = part_named(*still, "s"), &b = part_named(*turned, "s");
+  const Vec3 head{1, 2, 0};
+  double tip = 0;
+  for (std::size_t i = 0; i < a.mesh.positions.size(); ++i) {
+    EXPECT_NEAR(length(b.mesh.positions[i] - head), length(a.mesh.positions[i] - head), 1e-9);
+    tip = std::max(tip, b.mesh.positions[i].z);
+  }
+  EXPECT_GT(tip, 5);  // tipped toward the viewer
+  EXPECT_EQ(part_named(*turned, "p").mesh.positions, part_named(*still, "p").mesh.positions);
+  // A trackball drag from the tip toward the head tips it toward the viewer too.
+  auto dragged = with_ops(R"({"rotate": {"component": "s", "trackball": {"from": [20, 3], "to": [12, 3]}}})", problems);
+  ASSERT_TRUE(dragged);
+  double dragged_tip = 0;
+  for (const Vec3& p : part_named(*dragged, "s").mesh.positions) dragged_tip = std::max(dragged_tip, p.z);
+  EXPECT_GT(dragged_tip, 5);
+}
+
+std::string only(const std::string& ops) {
+  Problems problems;
+  EXPECT_FALSE(with_ops(ops, problems).has_value());
+  EXPECT_EQ(problems.size(), 1u);
+  return problems.empty() ? "" : format_problem(problems.list()[0]);
+}
+
+TEST(Poses, ReportWhatCannotBeDoneWhereItIsAsked) {
+  EXPECT_NE(only(R"({"mirror": {"component": "s", "as": "p"}})").find("already a component 'p'"), std::string::npos);
+  EXPECT_NE(only(R"({"mirror": {"component": "s", "as": "t"}}, {"fold": {"component": "t", "at": [10, 2], "angle": 9}})")
+                .find("'t' is a copy of 's'"),
+            std::string::npos);
+  EXPECT_NE(only(R"({"mirror": {"component": "s", "as": "t"}}, {"fold": {"component": "s", "at": [10, 2], "angle": 9}})")
+                .find("list its folds and creases before"),
+            std::string::npos);
+  EXPECT_NE(only(R"({"rotate": {"component": "u", "yaw": 9}})").find("no component 'u'"), std::string::npos);
+  EXPECT_NE(only(R"({"arrange": {"sepal": "s", "petal": "q"}})").find("no component 'q'"), std::string::npos);
+  // Names a copy makes can be used after it, not before.
+  Problems problems;
+  EXPECT_TRUE(with_ops(R"({"mirror": {"component": "lip", "as": "lip2"}}, {"rotate": {"component": "lip2", "yaw": 5}})",
+                       problems));
+  EXPECT_NE(only(R"({"rotate": {"component": "lip2", "yaw": 5}}, {"mirror": {"component": "lip", "as": "lip2"}})")
+                .find("no component 'lip2'"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace orchid
