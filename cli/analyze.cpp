@@ -26,7 +26,7 @@ int run_analyze(const AnalyzeArgs& args) {
       return kUsage;
     }
   Problems problems;
-  auto flower = load_flower(args.document, args.ops, problems);
+  auto flower = load_flower(args.document, args.ops, problems, true);
   if (!flower) return report(problems);
   OutputSet files;
   std::string to_stdout;

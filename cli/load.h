@@ -34,19 +34,22 @@ inline int finish_outputs(OutputSet& files, const std::string& to_stdout, Proble
 }
 
 // The document, then each --ops file's operations after its own, in the order given.
+// `fold_stretch`: work out what each fold stretches (only the analysis shows it).
 inline std::optional<Flower> load_flower(const std::string& path, const std::vector<std::string>& ops_files,
-                                         Problems& problems) {
+                                         Problems& problems, bool fold_stretch = false) {
   auto doc = read_document_file(path, problems);
   std::vector<Operation> extra;
   for (const std::string& f : ops_files)
     if (auto ops = read_ops_file(f, problems)) extra.insert(extra.end(), ops->begin(), ops->end());
   if (!doc || !problems.empty()) return std::nullopt;
-  return build_flower(*doc, problems, {}, extra);
+  BuildLimits limits;
+  limits.fold_stretch = fold_stretch;
+  return build_flower(*doc, problems, limits, extra);
 }
 
 inline void add_ops_option(CLI::App* cmd, std::vector<std::string>& ops) {
   cmd->add_option("--ops", ops,
-                  "an operations file (format \"orchid-ops/1\"); its folds and creases run after the\n"
+                  "an operations file (format \"orchid-ops/1\"); its operations run after the\n"
                   "document's; repeat for several, applied in order");
 }
 

@@ -17,8 +17,8 @@ def clock(cmd):
     return time.perf_counter() - start
 
 def main():
-    samples = sys.argv[1:] or [os.path.join(ROOT, "samples", "cutout-flower.json"),
-                               os.path.join(ROOT, "samples", "cutouts", "mitten.json")]
+    samples = sys.argv[1:] or [os.path.join(ROOT, "samples", name) for name in (
+        "phalaenopsis.json", "cattleya.json", "paphiopedilum.json", "cutout-flower.json", "cutouts/mitten.json")]
     with tempfile.TemporaryDirectory() as tmp:
         for sample in samples:
             glb = os.path.join(tmp, "out.glb")

@@ -216,7 +216,7 @@ int depth_of(const FoldAnalysis& a, const FoldableArea& area) {
 }
 
 bool apply_operations(const std::vector<std::pair<std::size_t, const Operation*>>& ops, Part& part, double plane_z,
-                      Problems& problems) {
+                      Problems& problems, bool fold_stretch) {
   std::vector<PlannedFold> plan;
   const std::vector<Vec2>& ring = part.analysis.mesh.vertices;
   const Neighbours next = neighbours_of(part.flat);  // once for all the part's folds
@@ -309,6 +309,7 @@ bool apply_operations(const std::vector<std::pair<std::size_t, const Operation*>
     record.area = f.area;
     record.angle_degrees = f.spec.angle * 180 / M_PI;
     for (FoldLaw law : {FoldLaw::Linear, FoldLaw::Isometric}) {
+      if (!fold_stretch) break;
       FoldSpec alone = f.spec;
       alone.law = law;
       std::vector<Vec3> once = flat3;
@@ -337,7 +338,7 @@ Part new_part(const Component& c, SurfaceKind surface) {
 // each vertex's offset from its flat position turns with the sheet.
 std::optional<Part> build_three_stroke_part(const Document& doc, const Component& c, Problems& problems,
                                             const std::vector<std::pair<std::size_t, const Operation*>>& ops,
-                                            double plane_z) {
+                                            double plane_z, bool fold_stretch) {
   PetalSurface petal = build_petal(c.axis.points, c.left.points, c.right.points, c.modifiers);
   if (petal.outline.size() < 3 || !(signed_area(petal.outline) > 0) || !ring_is_simple(petal.outline)) {
     doc.problem(problems, c.axis.offset, c.id,
@@ -351,7 +352,7 @@ std::optional<Part> build_three_stroke_part(const Document& doc, const Component
   part.mesh = std::move(petal.mesh);
   for (Vec3& p : part.mesh.positions) p.z += plane_z;
   if (!ops.empty()) {
-    if (!apply_operations(ops, part, plane_z, problems)) return std::nullopt;
+    if (!apply_operations(ops, part, plane_z, problems, fold_stretch)) return std::nullopt;
     recompute_normals(part.mesh);
   }
   if (c.snap) {
@@ -391,7 +392,7 @@ std::optional<Part> build_profile_part(const Document& doc, const Component& c, 
 
 std::optional<Part> build_part(const Document& doc, const Component& c, Problems& problems, const BuildLimits& limits,
                                const std::vector<std::pair<std::size_t, const Operation*>>& ops, double plane_z) {
-  if (c.surface == SurfaceKind::ThreeStroke) return build_three_stroke_part(doc, c, problems, ops, plane_z);
+  if (c.surface == SurfaceKind::ThreeStroke) return build_three_stroke_part(doc, c, problems, ops, plane_z, limits.fold_stretch);
   if (c.surface == SurfaceKind::Profile) return build_profile_part(doc, c, problems, ops, plane_z);
   auto fail = [&](std::size_t offset, std::string message) {
     doc.problem(problems, offset, c.id, std::move(message));
@@ -459,7 +460,7 @@ std::optional<Part> build_part(const Document& doc, const Component& c, Problems
   }
   part.mesh = lay_flat(part.flat, plane_z);
   if (!ops.empty()) {
-    if (!apply_operations(ops, part, plane_z, problems)) return std::nullopt;
+    if (!apply_operations(ops, part, plane_z, problems, limits.fold_stretch)) return std::nullopt;
     recompute_normals(part.mesh);
   }
   if (c.snap) {

@@ -49,6 +49,9 @@ constexpr double kLayerGapMetres = 0.0002;
 struct BuildLimits {
   double max_outline_points = 2e6;   // after resampling to the spacing
   double max_surface_points = 4e6;   // interior lattice points of one component
+  // Work out each fold's stretch under both laws (FoldRecord), which costs two refolds
+  // of the part per fold: only the analysis shows it.
+  bool fold_stretch = true;
 };
 
 // Builds every component and applies the operations: the document's, then `extra` (the

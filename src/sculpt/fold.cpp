@@ -7,10 +7,20 @@
 
 namespace orchid {
 
-double fold_profile(double t, double arc, double rigidity) {
-  const double p = std::pow(4.0, 0.5 - arc);
-  return (1 - rigidity) * std::pow(std::clamp(t, 0.0, 1.0), p) + rigidity;
+namespace {
+
+// fold_profile with its exponent p = 4^(0.5 - arc) worked out once per fold: folds call
+// it for every vertex, and Eq. 1's p = 1 needs no pow at all (the values are the same).
+double profile_power(double arc) { return arc == 0.5 ? 1.0 : std::pow(4.0, 0.5 - arc); }
+
+double profile_with(double t, double p, double rigidity) {
+  t = std::clamp(t, 0.0, 1.0);
+  return (1 - rigidity) * (p == 1.0 ? t : std::pow(t, p)) + rigidity;
 }
+
+}  // namespace
+
+double fold_profile(double t, double arc, double rigidity) { return profile_with(t, profile_power(arc), rigidity); }
 
 namespace {
 
@@ -25,7 +35,8 @@ class Bend {
     x_.assign(kSteps + 1, 0.0);
     z_.assign(kSteps + 1, 0.0);
     const double h = dmax / kSteps;
-    auto phi = [&](double s) { return f.angle * fold_profile(s / dmax, f.arc, f.rigidity); };
+    const double p = profile_power(f.arc);
+    auto phi = [&](double s) { return f.angle * profile_with(s / dmax, p, f.rigidity); };
     for (int i = 0; i < kSteps; ++i) {
       const double a = i * h, m = a + h / 2, b = a + h;
       x_[i + 1] = x_[i] + h / 6 * (std::cos(phi(a)) + 4 * std::cos(phi(m)) + std::cos(phi(b)));
@@ -62,14 +73,16 @@ void apply_fold(const FoldSpec& f, const std::vector<Vec2>& flat, const std::vec
   for (std::size_t i = 0; i < reach.size(); ++i)
     if (moving[i]) dmax = std::max(dmax, std::fabs(dot(reach[i] - f.origin, f.normal)));
   if (dmax <= 0 || f.angle == 0) return;
-  const Bend bend(f, dmax);
+  // Only the isometric law needs the bend's table (angle_from_drag calls this often).
+  const Bend bend(f, f.law == FoldLaw::Isometric ? dmax : 0);
   const Vec3 n{f.normal.x, f.normal.y, 0}, up{0, 0, 1};
+  const double power = profile_power(f.arc);
   for (std::size_t i = 0; i < flat.size(); ++i) {
     if (!moving[i]) continue;
     const double r = dot(flat[i] - f.origin, f.normal);
     const double s = std::fabs(r), sign = r < 0 ? -1.0 : 1.0;
     // The sheet there turns by phi in the same sense on both sides of the axis line.
-    const double phi = f.angle * fold_profile(s / dmax, f.arc, f.rigidity);
+    const double phi = f.angle * profile_with(s / dmax, power, f.rigidity);
     const Vec3 foot{flat[i].x - r * f.normal.x, flat[i].y - r * f.normal.y, f.plane_z};
     // Where the flat vertex lands.
     Vec3 landed;
