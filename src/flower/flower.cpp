@@ -449,7 +449,7 @@ std::optional<Part> build_part(const Document& doc, const Component& c, Problems
       return std::nullopt;
     }
     part.surface = SurfaceKind::Inflated;
-    part.mesh = build_column(part.flat, part.analysis, plane_z);
+    part.mesh = build_column(column_layout(outline.ring, outline.spacing), part.analysis, plane_z);
     part.flat = {};
     part.analysis = {};
     if (c.snap) {

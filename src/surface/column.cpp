@@ -14,7 +14,8 @@
 // 2. For every vertex p of the front: d its distance to the ring (0 on it), s its
 //    distance to the axis, R = d + s the local radius (exactly the radius of a disc, whose
 //    axis is its centre, or the half-width of a strip, whose axis is its middle line),
-//    and the height h = sqrt(d (2R - d)) of a circle of radius R about the axis.
+//    and the height h = sqrt(d (2R - d)) of a circle of radius R about the axis, with R
+//    first smoothed over the mesh (Teddy smooths its inflated mesh too) and d <= R.
 // 3. The body: the front sheet at plane_z + h over every vertex, the back sheet at
 //    plane_z - back * h over the interior ones, sharing the ring; the back's triangles
 //    wound the other way, so that every face looks outward.
@@ -28,11 +29,18 @@
 #include <utility>
 #include <vector>
 
+#include "cutout/lattice.h"
+#include "cutout/triangulate.h"
 #include "geometry/mesh_normals.h"
 #include "geometry/polyline.h"
 
 namespace orchid {
 namespace {
+
+// Passes of neighbour averaging of the local radius (step 2).
+constexpr int kRadiusSmoothing = 12;
+// How far inside the ring the layout's collar runs, in spacings.
+constexpr double kCollar = 0.4;
 
 constexpr std::uint32_t kNone = UINT32_MAX;
 
@@ -206,6 +214,38 @@ void append_split(const Triangle& t, const std::array<std::uint32_t, 3>& mid, st
 
 }  // namespace
 
+FlatMesh column_layout(const std::vector<Vec2>& ring, double spacing) {
+  // A collar of points a little inside each ring vertex, on the bisector of its corner,
+  // and the lattice kept clear of it: the body's flanks stand almost upright there, and
+  // one row of long triangles from the ring to the lattice would shade in saw teeth.
+  const std::size_t n = ring.size();
+  Box2 box;
+  for (Vec2 p : ring) box.add(p);
+  std::vector<Segment> edges;
+  for (std::size_t i = 0; i < n; ++i) edges.push_back({ring[i], ring[(i + 1) % n]});
+  const SegmentGrid to_ring(std::move(edges), box);
+  std::vector<Vec2> points;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 p = ring[i], a = ring[(i + n - 1) % n], b = ring[(i + 1) % n];
+    auto inward = [](Vec2 from, Vec2 to) {  // left of a counter-clockwise edge
+      const Vec2 d = to - from;
+      const double len = length(d);
+      return len > 0 ? Vec2{-d.y / len, d.x / len} : Vec2{0, 0};
+    };
+    Vec2 bisector = inward(a, p) + inward(p, b);
+    const double len = length(bisector);
+    if (!(len > 1e-9)) continue;
+    const Vec2 q = p + bisector * (kCollar * spacing / len);
+    if (!point_in_ring(ring, q) || to_ring.distance(q) < 0.75 * kCollar * spacing) continue;
+    if (!points.empty() && distance(points.back(), q) < 0.75 * kCollar * spacing) continue;
+    points.push_back(q);
+  }
+  if (points.size() > 1 && distance(points.front(), points.back()) < 0.75 * kCollar * spacing) points.pop_back();
+  const std::vector<Vec2> lattice = interior_lattice(ring, spacing, (kCollar + 0.5) * spacing);
+  points.insert(points.end(), lattice.begin(), lattice.end());
+  return triangulate_ring(ring, points);
+}
+
 Mesh3 build_column(const FlatMesh& flat, const FoldAnalysis& analysis, double plane_z, double back) {
   back = std::max(back, 0.0);
   const std::size_t ring_size = flat.boundary_count;
@@ -244,10 +284,28 @@ Mesh3 build_column(const FlatMesh& flat, const FoldAnalysis& analysis, double pl
     axis.push_back({deepest, deepest});
   }
   const SegmentGrid to_axis(std::move(axis), box);
+  // The local radius, smoothed over the mesh as Teddy smooths its inflated mesh: the
+  // chordal axis of a coarse triangulation wanders off the middle and jumps where
+  // branches meet, and the raw radius would dent and lump the body there.
+  std::vector<double> radius(front.size());
+  for (std::size_t i = 0; i < front.size(); ++i) radius[i] = depth[i] + to_axis.distance(front[i]);
+  std::vector<std::vector<std::uint32_t>> next(front.size());
+  for (const Triangle& t : front_triangles)
+    for (int k = 0; k < 3; ++k) next[t[k]].push_back(t[(k + 1) % 3]), next[t[(k + 1) % 3]].push_back(t[k]);
+  for (int pass = 0; pass < kRadiusSmoothing; ++pass) {
+    std::vector<double> smoothed = radius;
+    for (std::size_t i = 0; i < front.size(); ++i) {
+      if (next[i].empty()) continue;
+      double sum = 0;
+      for (std::uint32_t j : next[i]) sum += radius[j];
+      smoothed[i] = 0.5 * radius[i] + 0.5 * sum / static_cast<double>(next[i].size());
+    }
+    radius.swap(smoothed);
+  }
   std::vector<double> height(front.size(), 0.0);  // h
   for (std::size_t i = ring_size; i < front.size(); ++i) {
-    const double d = depth[i], radius = d + to_axis.distance(front[i]);
-    height[i] = std::sqrt(std::max(0.0, d * (2 * radius - d)));
+    const double d = std::min(depth[i], radius[i]);
+    height[i] = std::sqrt(std::max(0.0, d * (2 * radius[i] - d)));
   }
 
   // Step 3: the body. Back copies of the interior vertices follow the front's.

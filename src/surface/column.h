@@ -3,6 +3,8 @@
 // circular cross-section about the outline's chordal axis.
 #pragma once
 
+#include <vector>
+
 #include "cutout/fold_analysis.h"
 #include "geometry/mesh.h"
 
@@ -31,6 +33,11 @@ namespace orchid {
 // Triangles: the front ones (flat's, with the chords' neighbours split), then the back's.
 //
 // A ring of three vertices with no interior vertex gives a body of no volume.
+// The level-of-detail mesh a column inflates best: `ring` (a prepared outline, its edges
+// about `spacing` long) and its interior lattice, with a collar of points just inside
+// the ring so that the body's steep flanks get two rows of triangles, not one.
+FlatMesh column_layout(const std::vector<Vec2>& ring, double spacing);
+
 Mesh3 build_column(const FlatMesh& flat, const FoldAnalysis& analysis, double plane_z, double back = 0.25);
 
 }  // namespace orchid

@@ -22,12 +22,14 @@ struct Column {
   Mesh3 body;
 };
 
-Column inflate(const std::vector<Vec2>& outline, double spacing, double plane_z = 0, double back = 0.25) {
+// `cutout_layout`: inflate a cutout's mesh instead of the column's own layout.
+Column inflate(const std::vector<Vec2>& outline, double spacing, double plane_z = 0, double back = 0.25,
+               bool cutout_layout = false) {
   auto prepared = prepare_outline(outline, spacing);
   EXPECT_TRUE(std::holds_alternative<PreparedOutline>(prepared));
   const PreparedOutline& p = std::get<PreparedOutline>(prepared);
   Column c;
-  c.flat = build_cutout_surface(p.ring, p.spacing);
+  c.flat = cutout_layout ? build_cutout_surface(p.ring, p.spacing) : column_layout(p.ring, p.spacing);
   c.analysis = analyze_folds(p.ring, {0, 0});
   c.body = build_column(c.flat, c.analysis, plane_z, back);
   return c;
@@ -187,9 +189,10 @@ TEST(BuildColumn, KeepsTheFlatVerticesFirstAndTheRingOnThePlane) {
 }
 
 TEST(BuildColumn, SplitsTheChordsOfTheEarsAtCornersAndRaisesTheirMidpoints) {
-  // Right-angled corners leave ears in the cutout mesh: triangles of three ring vertices
-  // whose third edge is a chord. Unsplit, front and back would meet along it.
-  const Column c = inflate(test::rectangle(15, 3), 0.3);
+  // Right-angled corners leave ears in a cutout's mesh (the column's own layout has a
+  // collar instead): triangles of three ring vertices whose third edge is a chord.
+  // Unsplit, front and back would meet along it.
+  const Column c = inflate(test::rectangle(15, 3), 0.3, 0, 0.25, true);
   const auto chord_set = chords(c.flat);
   ASSERT_FALSE(chord_set.empty());
   const std::size_t v = c.flat.vertices.size(), n = c.flat.boundary_count, m = chord_set.size();
@@ -226,6 +229,31 @@ TEST(BuildColumn, HasFiniteNonNegativeHeightsAndUnitNormals) {
       EXPECT_GE(m.uvs[i].y, 0);
       EXPECT_LE(m.uvs[i].y, 1);
     }
+  }
+}
+
+TEST(ColumnLayout, RunsACollarJustInsideTheRingWithWellShapedTriangles) {
+  for (const Shape& shape : shapes()) {
+    auto prepared = prepare_outline(shape.outline, shape.spacing);
+    const PreparedOutline& p = std::get<PreparedOutline>(prepared);
+    const FlatMesh flat = column_layout(p.ring, p.spacing);
+    ASSERT_EQ(flat.boundary_count, p.ring.size()) << shape.name;
+    // Most ring vertices have a collar point within half a spacing of them.
+    std::size_t collared = 0;
+    for (std::size_t i = 0; i < p.ring.size(); ++i)
+      for (std::size_t j = p.ring.size(); j < flat.vertices.size(); ++j)
+        if (distance(flat.vertices[i], flat.vertices[j]) < 0.5 * p.spacing) {
+          ++collared;
+          break;
+        }
+    EXPECT_GT(collared, 3 * p.ring.size() / 4) << shape.name;
+    double smallest = 180;
+    for (const Triangle& t : flat.triangles)
+      for (int k = 0; k < 3; ++k) {
+        const Vec2 a = flat.vertices[t[k]], b = flat.vertices[t[(k + 1) % 3]], c = flat.vertices[t[(k + 2) % 3]];
+        smallest = std::min(smallest, std::acos(std::clamp(dot(b - a, c - a) / (length(b - a) * length(c - a)), -1.0, 1.0)) * 180 / M_PI);
+      }
+    EXPECT_GT(smallest, 10) << shape.name;
   }
 }
 
