@@ -41,6 +41,7 @@ add_test(NAME golden COMMAND ${CMAKE_SOURCE_DIR}/tests/golden_test.sh ${ORCHIDC}
 add_test(NAME gltf_validator COMMAND ${CMAKE_SOURCE_DIR}/tests/validator_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME schema_accepts_samples COMMAND ${CMAKE_SOURCE_DIR}/tests/schema_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME assimp_imports COMMAND ${CMAKE_SOURCE_DIR}/tests/assimp_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
+add_test(NAME threejs_imports COMMAND ${CMAKE_SOURCE_DIR}/tests/threejs_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME render COMMAND ${CMAKE_SOURCE_DIR}/tests/render_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME compare COMMAND ${CMAKE_SOURCE_DIR}/tests/compare_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 

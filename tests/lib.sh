@@ -17,3 +17,12 @@ finish() {
   echo "$pass passed, $fail failed"
   [ "$fail" -eq 0 ]
 }
+# expected_parts DOC: the meshes a document's flower has, one per component and one per
+# copy (a mirror makes one, an arrange three).
+expected_parts() {
+  python3 -c 'import json, sys
+d = json.load(open(sys.argv[1])); ops = d.get("operations", [])
+print(len(d["components"]) + sum("mirror" in o for o in ops) + 3 * sum("arrange" in o for o in ops))' "$1"
+}
+# samples: every sample document (not the operations files), sorted.
+samples() { find "$root/samples" -name '*.json' ! -name '*.ops.json' | sort; }
