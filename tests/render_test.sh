@@ -36,8 +36,16 @@ assert d[:8] == b"\x89PNG\r\n\x1a\n" and struct.unpack(">II", d[16:24]) == (200,
 PY
 "$orchidc" render "$sample" -o "$tmp/b.png" --size 200x150 --quality draft
 cmp -s "$tmp/a.png" "$tmp/b.png" && ok "two draft renders are byte-identical" || bad "two draft renders differ"
-"$orchidc" render "$sample" -o "$tmp/c.png" --size 200x150 && "$orchidc" render "$sample" -o "$tmp/d.png" --size 200x150
-cmp -s "$tmp/c.png" "$tmp/d.png" && ok "two final renders are byte-identical" || bad "two final renders differ"
+# Final quality anti-aliases, which POV-Ray does differently from run to run when it
+# shares the image out among threads: several renders of a case where that showed (the
+# column at 320 x 240 gave 3 different images in 6 renders on 2 threads).
+same=1
+"$orchidc" render "$root/samples/column.json" -o "$tmp/c.png" --size 320x240
+for i in 1 2 3 4 5; do
+  "$orchidc" render "$root/samples/column.json" -o "$tmp/d.png" --size 320x240
+  cmp -s "$tmp/c.png" "$tmp/d.png" || same=0
+done
+[ $same -eq 1 ] && ok "six final renders are byte-identical" || bad "final renders differ"
 for view in front three-quarter side top; do
   "$orchidc" render "$sample" -o "$tmp/$view.png" --view "$view" --size 64x48 --quality draft && ok "--view $view" || bad "--view $view"
 done

@@ -133,7 +133,11 @@ RenderResult render_pov(const std::string& scene, const RenderOptions& options, 
                                    "+W" + std::to_string(options.width), "+H" + std::to_string(options.height),
                                    "-J", "-V"};
   if (options.quality == Quality::Final) {
-    args.insert(args.end(), {"+Q9", "+A0.05", "+AM2", "+R3"});
+    // One render thread: POV-Ray 3.7's anti-aliasing (either method) gives different
+    // pixels from run to run when render blocks are shared out among threads (measured:
+    // 3 different images in 6 runs on 2 threads, 1 in 5 on one). Without it, as in
+    // draft, threads do not change the pixels.
+    args.insert(args.end(), {"+Q9", "+A0.05", "+AM2", "+R3", "+WT1"});
   } else {
     args.insert(args.end(), {"+Q8", "-A"});
   }
