@@ -13,3 +13,15 @@ if node "$root/tests/validator/validate-schema.js" "$tmp/schema.json" "$root/tes
   echo "FAIL: the schema accepted a document with unknown keys"; exit 1
 fi
 echo "ok: the schema refuses unknown keys"
+# The schema and the reader agree on what a rotate is: yaw and pitch, or a trackball.
+for body in '{"component": "c"}' '{"component": "c", "yaw": 5, "trackball": {"from": [0, 1], "to": [1, 1]}}'; do
+  printf '{"format": "orchid/1", "components": [{"id": "c", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}],
+  "operations": [{"rotate": %s}]}\n' "$body" >"$tmp/rotate.json"
+  if node "$root/tests/validator/validate-schema.js" "$tmp/schema.json" "$tmp/rotate.json" >"$tmp/log"; then
+    echo "FAIL: the schema accepted the rotate $body"; exit 1
+  fi
+  if "$orchidc" check "$tmp/rotate.json" >"$tmp/log" 2>&1; then
+    echo "FAIL: orchidc check accepted the rotate $body"; exit 1
+  fi
+done
+echo "ok: the schema and the reader refuse a rotate with neither or both forms"

@@ -21,6 +21,9 @@ enum class Units { Millimetres, Centimetres, Metres, Pixels };
 double metres_per_unit(Units units);
 const char* units_name(Units units);
 
+// Whether `s` is a valid component id, [A-Za-z0-9_-]{1,64} (copies' ids too).
+bool is_component_id(const std::string& s);
+
 enum class ComponentKind { Sepal, Petal, Labellum, Column, Cutout };
 const char* kind_name(ComponentKind kind);
 // Onion-skin layer by kind: sepals behind petals behind labellum and column

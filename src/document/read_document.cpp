@@ -60,12 +60,6 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
-bool is_id(const std::string& s) {
-  return !s.empty() && s.size() <= 64 && std::all_of(s.begin(), s.end(), [](char c) {
-    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-  });
-}
-
 bool is_hex_color(const std::string& s) {
   return (s.size() == 4 || s.size() == 7) && s[0] == '#' &&
          std::all_of(s.begin() + 1, s.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; });
@@ -253,7 +247,7 @@ std::optional<Component> Reader::component(const JsonValue& v, std::size_t index
 
   if (const JsonValue* id = keys.take("id")) {
     if (expect(*id, JsonValue::Type::String, "\"id\"")) {
-      if (is_id(id->string)) {
+      if (is_component_id(id->string)) {
         c.id = id->string;
         component_ = c.id;
       } else {
@@ -498,7 +492,7 @@ std::optional<Operation> Reader::operation(const JsonValue& v, std::size_t index
 
 std::optional<std::string> Reader::component_id(const JsonValue& v, const std::string& what) {
   if (!expect(v, JsonValue::Type::String, what)) return std::nullopt;
-  if (!is_id(v.string)) {
+  if (!is_component_id(v.string)) {
     error(v.offset, what + " must be 1 to 64 letters, digits, '_' or '-', not \"" + v.string + "\"");
     return std::nullopt;
   }
@@ -518,7 +512,7 @@ std::optional<Operation> Reader::pose(const JsonMember& m, std::size_t index) {
       op.kind == Operation::Kind::Rotate   ? std::vector<std::string>{"component", "yaw", "pitch", "trackball"}
       : op.kind == Operation::Kind::Mirror ? std::vector<std::string>{"component", "as"}
                                            : std::vector<std::string>{"sepal", "petal", "sepals", "petals"};
-  Keys keys(*this, body, "a " + m.key, allowed);
+  Keys keys(*this, body, (op.kind == Operation::Kind::Arrange ? "an " : "a ") + m.key, allowed);
   const char* subject = op.kind == Operation::Kind::Arrange ? "sepal" : "component";
   if (const JsonValue* c = keys.take(subject)) {
     if (auto id = component_id(*c, std::string("\"") + subject + "\"")) op.component = *id, op.component_offset = c->offset;
@@ -702,6 +696,12 @@ std::optional<Document> read_document_file(const std::string& path, Problems& pr
   auto source = load_source(path, limits.max_file_bytes, problems);
   if (!source) return std::nullopt;
   return read_document(*source, problems, limits);
+}
+
+bool is_component_id(const std::string& s) {
+  return !s.empty() && s.size() <= 64 && std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
 }
 
 }  // namespace orchid

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <set>
 #include <variant>
 
 #include "cutout/cutout_surface.h"
@@ -41,6 +43,11 @@ Color default_color(ComponentKind kind) {
     case ComponentKind::Cutout: return {0.90, 0.88, 0.83};
   }
   return {1, 1, 1};
+}
+
+// Moves a mesh across the canvas: a snap (sculpture paper section 8.3).
+void translate(Mesh3& mesh, Vec2 t) {
+  for (Vec3& p : mesh.positions) p = {p.x + t.x, p.y + t.y, p.z};
 }
 
 // The flat mesh laid on its layer's plane, facing the viewer, uvs spanning its bounds.
@@ -340,7 +347,13 @@ std::optional<Part> build_three_stroke_part(const Document& doc, const Component
                                             const std::vector<std::pair<std::size_t, const Operation*>>& ops,
                                             double plane_z, bool fold_stretch) {
   PetalSurface petal = build_petal(c.axis.points, c.left.points, c.right.points, c.modifiers);
-  if (petal.outline.size() < 3 || !(signed_area(petal.outline) > 0) || !ring_is_simple(petal.outline)) {
+  // Both edges on one side of the axis make a sheet folded back over itself: its layout
+  // has triangles turned clockwise.
+  const auto& v = petal.layout.vertices;
+  const bool folded_over = std::any_of(petal.layout.triangles.begin(), petal.layout.triangles.end(), [&](const Triangle& t) {
+    return cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]) < 0;
+  });
+  if (petal.outline.size() < 3 || !(signed_area(petal.outline) > 0) || folded_over || !ring_is_simple(petal.outline)) {
     doc.problem(problems, c.axis.offset, c.id,
                 "the axis and edge strokes do not enclose a sheet (draw the left edge on the axis's left, the right on "
                 "its right, each from the base to the tip, not crossing)");
@@ -356,8 +369,7 @@ std::optional<Part> build_three_stroke_part(const Document& doc, const Component
     recompute_normals(part.mesh);
   }
   if (c.snap) {
-    const Vec2 t = snap_translation(petal.outline, doc.head);
-    for (Vec3& p : part.mesh.positions) p = {p.x + t.x, p.y + t.y, p.z};
+    translate(part.mesh, snap_translation(petal.outline, doc.head));
   }
   return part;
 }
@@ -384,8 +396,7 @@ std::optional<Part> build_profile_part(const Document& doc, const Component& c, 
   if (c.snap) {
     // The profile closed across its top bounds the labellum seen from the front: its
     // point nearest the head goes onto the head (nothing moves when the head is inside).
-    const Vec2 t = snap_translation(c.profile.points, doc.head);
-    for (Vec3& p : part.mesh.positions) p = {p.x + t.x, p.y + t.y, p.z};
+    translate(part.mesh, snap_translation(c.profile.points, doc.head));
   }
   return part;
 }
@@ -439,8 +450,6 @@ std::optional<Part> build_part(const Document& doc, const Component& c, Problems
   const PreparedOutline& outline = std::get<PreparedOutline>(prepared);
 
   Part part = new_part(c, SurfaceKind::Cutout);
-  part.flat = build_cutout_surface(outline.ring, outline.spacing);
-  part.analysis = analyze_folds(outline.ring, doc.head);
   if (c.kind == ComponentKind::Column) {
     // A closed body, not a sheet: it takes poses, not folds (DESIGN.md section 3).
     if (!ops.empty()) {
@@ -449,23 +458,19 @@ std::optional<Part> build_part(const Document& doc, const Component& c, Problems
       return std::nullopt;
     }
     part.surface = SurfaceKind::Inflated;
-    part.mesh = build_column(column_layout(outline.ring, outline.spacing), part.analysis, plane_z);
-    part.flat = {};
-    part.analysis = {};
-    if (c.snap) {
-      const Vec2 t = snap_translation(outline.ring, doc.head);
-      for (Vec3& p : part.mesh.positions) p = {p.x + t.x, p.y + t.y, p.z};
-    }
+    part.mesh = build_column(column_layout(outline.ring, outline.spacing), analyze_folds(outline.ring, doc.head), plane_z);
+    if (c.snap) translate(part.mesh, snap_translation(outline.ring, doc.head));
     return part;
   }
+  part.flat = build_cutout_surface(outline.ring, outline.spacing);
+  part.analysis = analyze_folds(outline.ring, doc.head);
   part.mesh = lay_flat(part.flat, plane_z);
   if (!ops.empty()) {
     if (!apply_operations(ops, part, plane_z, problems, limits.fold_stretch)) return std::nullopt;
     recompute_normals(part.mesh);
   }
   if (c.snap) {
-    const Vec2 t = snap_translation(outline.ring, doc.head);
-    for (Vec3& p : part.mesh.positions) p = {p.x + t.x, p.y + t.y, p.z};
+    translate(part.mesh, snap_translation(outline.ring, doc.head));
   }
   return part;
 }
@@ -478,143 +483,196 @@ struct Origin {
   int layer = 0;
 };
 
-// Checks every operation's names in order, as the copies appear: each names a part that
-// exists by then, a copy's id is new, and folds and creases (which shape a flat layout)
-// name a component of the document not yet copied. Returns the parts in the order they
-// appear, or nullopt.
-std::optional<std::vector<std::pair<std::string, Origin>>> check_names(const Document& doc,
-                                                                       const std::vector<const Operation*>& all,
-                                                                       Problems& problems) {
+// The parts in the order they appear, with their index by id.
+struct PartNames {
   std::vector<std::pair<std::string, Origin>> parts;
-  for (const Component& c : doc.components) parts.push_back({c.id, Origin{c.id, nullptr, c.layer}});
+  std::map<std::string, std::size_t> index;
+};
+
+// "'a', 'b', 'c'", at most a dozen of them.
+std::string some_ids(const PartNames& names) {
+  std::string ids;
+  const std::size_t shown = std::min<std::size_t>(names.parts.size(), 12);
+  for (std::size_t i = 0; i < shown; ++i) ids += (i ? ", '" : "'") + names.parts[i].first + "'";
+  if (names.parts.size() > shown) ids += " and " + std::to_string(names.parts.size() - shown) + " more";
+  return ids;
+}
+
+// Checks every operation's names in order, as the copies appear: each names a part that
+// exists by then, a copy's id is new and valid, and folds and creases (which shape a
+// flat layout) name a component of the document not yet copied. A flower has at most
+// kMaxParts parts, copies included. nullopt if any problem.
+std::optional<PartNames> check_names(const Document& doc, const std::vector<const Operation*>& all, Problems& problems) {
+  PartNames names;
+  for (const Component& c : doc.components) {
+    names.index[c.id] = names.parts.size();
+    names.parts.push_back({c.id, Origin{c.id, nullptr, c.layer}});
+  }
   auto find = [&](const std::string& id) -> Origin* {
-    for (auto& [name, origin] : parts)
-      if (name == id) return &origin;
-    return nullptr;
+    auto it = names.index.find(id);
+    return it == names.index.end() ? nullptr : &names.parts[it->second].second;
   };
-  std::vector<std::string> copied;  // sources of copies so far
+  std::set<std::string> copied;  // sources of copies so far
   bool ok = true;
+  auto refuse = [&](const Operation& op, std::size_t at, const std::string& message) {
+    op.problem(problems, at, message);
+    ok = false;
+  };
   auto known = [&](const Operation& op, const std::string& id, std::size_t at) -> Origin* {
     if (Origin* o = find(id)) return o;
-    std::string ids;
-    for (const auto& part : parts) ids += (ids.empty() ? "'" : ", '") + part.first + "'";
-    op.problem(problems, at, "no component '" + id + "' in the document (it has " + ids + ")");
-    ok = false;
+    const bool copies = names.parts.size() > doc.components.size();
+    refuse(op, at, "no component " + std::string(copies ? "or copy " : "") + "'" + id + "' " +
+                       (copies ? "by this operation (there are " : "in the document (it has ") + some_ids(names) + ")");
     return nullptr;
   };
-  auto make = [&](const Operation& op, const std::string& id, std::size_t at, const Origin& source) {
-    if (find(id)) {
-      op.problem(problems, at, "there is already a component '" + id + "': give the copy another id");
-      ok = false;
-      return;
-    }
-    copied.push_back(source.source);
-    parts.push_back({id, Origin{source.source, &op, source.layer}});
+  // `why` says where the copy's id comes from, for an arrange, which names its own.
+  auto make = [&](const Operation& op, const std::string& id, std::size_t at, const Origin& source, const std::string& why) {
+    if (find(id)) return refuse(op, at, why + "there is already a component '" + id + "'");
+    if (!is_component_id(id)) return refuse(op, at, why + "'" + id + "' is longer than an id may be (64 characters): shorten the part's id");
+    if (names.parts.size() >= kMaxParts)
+      return refuse(op, at, "a flower has at most " + std::to_string(kMaxParts) + " parts, copies included");
+    copied.insert(source.source);
+    names.index[id] = names.parts.size();
+    names.parts.push_back({id, Origin{source.source, &op, source.layer}});
   };
   for (const Operation* op : all) {
     Origin* subject = known(*op, op->component, op->component_offset);
     if (!subject) continue;
     if (op->shapes()) {
-      if (subject->made_by) {
-        op->problem(problems, op->component_offset,
-                    "'" + op->component + "' is a copy of '" + subject->source + "': fold or crease '" + subject->source +
-                        "' before it is copied, and the copy has the fold too");
-        ok = false;
-      } else if (std::find(copied.begin(), copied.end(), op->component) != copied.end()) {
-        op->problem(problems, op->component_offset,
-                    "'" + op->component + "' was copied by an earlier mirror or arrange: list its folds and creases "
-                    "before that, so the copies have them too");
-        ok = false;
-      }
+      if (subject->made_by)
+        refuse(*op, op->component_offset,
+               "'" + op->component + "' is a copy of '" + subject->source + "': fold or crease '" + subject->source +
+                   "' before it is copied, and the copy has the fold too");
+      else if (copied.count(op->component))
+        refuse(*op, op->component_offset,
+               "'" + op->component + "' was copied by an earlier mirror or arrange: list its folds and creases "
+               "before that, so the copies have them too");
     } else if (op->kind == Operation::Kind::Mirror) {
       const Origin source = *subject;
-      make(*op, op->as, op->as_offset, source);
+      make(*op, op->as, op->as_offset, source, "");
     } else if (op->kind == Operation::Kind::Arrange) {
       const Origin sepal = *subject;
       Origin* petal = known(*op, op->petal, op->petal_offset);
       if (!petal) continue;
+      if (op->petal == op->component) {
+        refuse(*op, op->petal_offset, "an arrange places a sepal and a petal: name two different parts");
+        continue;
+      }
       const Origin petal_origin = *petal;
-      make(*op, op->component + "-left", op->component_offset, sepal);
-      make(*op, op->component + "-right", op->component_offset, sepal);
-      make(*op, op->petal + "-right", op->petal_offset, petal_origin);
+      const std::string why = "an arrange names its copies '" + op->component + "-left', '" + op->component +
+                              "-right' and '" + op->petal + "-mirror', but ";
+      make(*op, op->component + "-left", op->component_offset, sepal, why);
+      make(*op, op->component + "-right", op->component_offset, sepal, why);
+      make(*op, op->petal + "-mirror", op->petal_offset, petal_origin, why);
     }
   }
   if (!ok) return std::nullopt;
-  return parts;
+  return names;
 }
 
 // Each part's plane: its layer's, and within a layer the parts in the order they appear,
 // a fraction of the gap apart, so that no two flat parts share a plane (onion skin,
 // sculpture paper section 8.2, with no z-fighting where they overlap).
-std::vector<double> plane_heights(const std::vector<std::pair<std::string, Origin>>& parts, double metres_per_unit) {
-  std::vector<double> z(parts.size());
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    std::size_t rank = 0, count = 0;
-    for (std::size_t j = 0; j < parts.size(); ++j)
-      if (parts[j].second.layer == parts[i].second.layer) rank += j < i, ++count;
-    z[i] = (parts[i].second.layer + static_cast<double>(rank) / static_cast<double>(count)) * kLayerGapMetres / metres_per_unit;
+std::vector<double> plane_heights(const PartNames& names, double metres_per_unit) {
+  std::map<int, std::size_t> count, seen;
+  for (const auto& part : names.parts) ++count[part.second.layer];
+  std::vector<double> z;
+  for (const auto& part : names.parts) {
+    const int layer = part.second.layer;
+    const double rank = static_cast<double>(seen[layer]++) / static_cast<double>(count[layer]);
+    z.push_back((layer + rank) * kLayerGapMetres / metres_per_unit);
   }
   return z;
 }
 
+// Where a part points from the head, for the poses: a three-stroke part along its axis
+// stroke, any other from the head toward the mean of its vertices (none when that is
+// within kCentred of its reach of the head: a disc on the head points nowhere, whatever
+// its lattice's rounding says). The line across it in the flower's face
+// (heading x view axis, so that a positive pitch lifts it toward the viewer) goes with it.
+constexpr double kCentred = 0.02;
+
+void set_heading(Part& part, const Component& c, Vec2 head) {
+  Vec2 d;
+  if (c.surface == SurfaceKind::ThreeStroke) {
+    d = c.axis.points.back() - c.axis.points.front();
+  } else {
+    double reach = 0;
+    for (const Vec3& p : part.mesh.positions) reach = std::max(reach, distance(Vec2{p.x, p.y}, head));
+    d = part_direction(part, head);
+    if (!(length(d) > kCentred * reach)) d = {0, 0};
+  }
+  if (!(length(d) > 0)) return;
+  part.heading = normalized(Vec3{d.x, d.y, 0});
+  part.across = normalized(cross(part.heading, Vec3{0, 0, 1}));
+}
+
 // The poses, in order, on the built parts: rotations about the head, and copies.
-bool apply_poses(const std::vector<const Operation*>& all, const std::vector<std::pair<std::string, Origin>>& names,
-                 const std::vector<double>& planes, Flower& flower, Problems& problems) {
+bool apply_poses(const std::vector<const Operation*>& all, const PartNames& names, const std::vector<double>& planes,
+                 Flower& flower, Problems& problems) {
   const Vec3 pivot{flower.head.x, flower.head.y, 0};
-  auto index_of = [&](const std::string& id) {
-    for (std::size_t i = 0; i < flower.parts.size(); ++i)
-      if (flower.parts[i].id == id) return i;
-    return flower.parts.size();
-  };
-  auto plane_of = [&](const std::string& id) {
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i].first == id) return planes[i];
-    return 0.0;
-  };
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < flower.parts.size(); ++i) index[flower.parts[i].id] = i;
+  auto plane_of = [&](const std::string& id) { return planes[names.index.at(id)]; };
   // A copy of a part, under its own id, moved onto its own plane.
   auto add_copy = [&](Part copy, const std::string& id) {
     const double dz = plane_of(id) - plane_of(copy.id);
     for (Vec3& p : copy.mesh.positions) p.z += dz;
     copy.id = id;
+    index[id] = flower.parts.size();
     flower.parts.push_back(std::move(copy));
   };
-  auto yaw_to = [&](Part& part, double degrees) {  // points the part at `degrees` from the canvas's +y, counter-clockwise
-    const Vec2 d = part_direction(part, flower.head);
-    const double now = std::atan2(-d.x, d.y) * 180 / M_PI;
+  // Points the part at `degrees` from the canvas's +y, counter-clockwise; false if it
+  // has no heading.
+  auto yaw_to = [&](Part& part, double degrees) {
+    if (length(part.heading) == 0) return false;
+    const double now = std::atan2(-part.heading.x, part.heading.y) * 180 / M_PI;
     rotate_part(part, pivot, axis_rotation({0, 0, 1}, (degrees - now) * M_PI / 180));
+    return true;
+  };
+  auto centred = [&](const Operation& op, const Part& part, const char* what) {
+    op.problem(problems, op.offset, "'" + part.id + "' is centred on the head, so it has no direction to " + what);
+    return false;
   };
   bool ok = true;
   for (const Operation* op : all) {
     if (op->shapes()) continue;
-    const std::size_t i = index_of(op->component);
+    const std::size_t i = index.at(op->component);
     if (op->kind == Operation::Kind::Rotate) {
       Part& part = flower.parts[i];
       if (op->trackball) {
         double reach = 0;
-        for (const Vec3& p : part.mesh.positions) reach = std::max(reach, distance(Vec2{p.x, p.y}, flower.head));
+        for (const Vec3& p : part.mesh.positions) reach = std::max(reach, length(p - pivot));
         const auto& [from, to] = *op->trackball;
         rotate_part(part, pivot, trackball_rotation(from - flower.head, to - flower.head, reach));
-      } else if (auto r = yaw_pitch_rotation(part_direction(part, flower.head), op->yaw, op->pitch)) {
+      } else if (auto r = yaw_pitch_rotation(part.across, op->yaw, op->pitch)) {
         rotate_part(part, pivot, *r);
       } else {
-        op->problem(problems, op->offset,
-                    "'" + part.id + "' is centred on the head, so a pitch has no direction to tip it in: use a \"trackball\"");
-        ok = false;
+        ok = centred(*op, part, "tip it in: use a \"trackball\"");
       }
     } else if (op->kind == Operation::Kind::Mirror) {
       add_copy(mirrored_part(flower.parts[i], flower.head), op->as);
     } else {
-      // The dorsal sepal points up; the lateral sepals and the petals stand their angles
-      // from it on either side, each right one the mirror of the left.
-      yaw_to(flower.parts[i], 0);
+      // The dorsal sepal points up and the lateral sepals stand their angle from it on
+      // either side, the right one the mirror of the left; the petal turns to its angle
+      // on the side it was drawn, and its mirror takes the other.
+      Part& petal_part = flower.parts[index.at(op->petal)];
+      const double side = petal_part.heading.x > 0 ? -1 : 1;
+      if (!yaw_to(flower.parts[i], 0)) {
+        ok = centred(*op, flower.parts[i], "point up as the dorsal sepal");
+        continue;
+      }
+      if (!yaw_to(petal_part, side * op->petal_angle)) {
+        ok = centred(*op, petal_part, "stand at the petals' angle");
+        continue;
+      }
       Part lateral = flower.parts[i];
       yaw_to(lateral, op->sepal_angle);
       Part right = mirrored_part(lateral, flower.head);
+      Part petal_mirror = mirrored_part(flower.parts[index.at(op->petal)], flower.head);
       add_copy(std::move(lateral), op->component + "-left");
       add_copy(std::move(right), op->component + "-right");
-      Part& petal = flower.parts[index_of(op->petal)];
-      yaw_to(petal, op->petal_angle);
-      add_copy(mirrored_part(petal, flower.head), op->petal + "-right");
+      add_copy(std::move(petal_mirror), op->petal + "-mirror");
     }
   }
   return ok;
@@ -634,17 +692,18 @@ std::optional<Flower> build_flower(const Document& doc, Problems& problems, Buil
   const auto names = check_names(doc, all, problems);
   if (!names) return std::nullopt;
   const std::vector<double> planes = plane_heights(*names, metres_per_unit(doc.units));
+  std::map<std::string, std::vector<std::pair<std::size_t, const Operation*>>> shaping;  // by component
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (all[i]->shapes()) shaping[all[i]->component].push_back({i, all[i]});
   bool ok = true;
   for (std::size_t k = 0; k < doc.components.size(); ++k) {
     const Component& c = doc.components[k];
-    std::vector<std::pair<std::size_t, const Operation*>> ops;
-    for (std::size_t i = 0; i < all.size(); ++i)
-      if (all[i]->shapes() && all[i]->component == c.id) ops.push_back({i, all[i]});
-    auto part = build_part(doc, c, problems, limits, ops, planes[k]);
+    auto part = build_part(doc, c, problems, limits, shaping[c.id], planes[k]);
     if (!part) {
       ok = false;
       continue;
     }
+    set_heading(*part, c, doc.head);
     flower.parts.push_back(std::move(*part));
   }
   if (!ok || !apply_poses(all, *names, planes, flower, problems)) return std::nullopt;

@@ -33,6 +33,10 @@ struct Part {
   FoldAnalysis analysis;  // where it would fold, on the boundary-only triangulation
   Mesh3 mesh;             // the posed surface, in document units
   std::vector<FoldRecord> folds;
+  // Where the part points from the head, and the line across it in the flower's face
+  // (heading x view axis), both turned by its poses: a pitch tips it about `across`.
+  // Zero for a part centred on the head.
+  Vec3 heading, across;
 };
 
 struct Flower {
@@ -45,6 +49,10 @@ struct Flower {
 // Distance between neighbouring onion-skin layers, so that overlapping flat parts do
 // not z-fight: 0.2 mm, whatever the document's units.
 constexpr double kLayerGapMetres = 0.0002;
+
+// The most parts a flower has, its copies (mirror, arrange) included: as many as a
+// document may have components (ReadLimits::max_components).
+constexpr std::size_t kMaxParts = 256;
 
 struct BuildLimits {
   double max_outline_points = 2e6;   // after resampling to the spacing

@@ -32,15 +32,12 @@ Vec2 part_direction(const Part& part, Vec2 head) {
   return sum * (1.0 / static_cast<double>(part.mesh.positions.size())) - head;
 }
 
-std::optional<Rotation> yaw_pitch_rotation(Vec2 direction, double yaw_degrees, double pitch_degrees) {
+std::optional<Rotation> yaw_pitch_rotation(Vec3 across, double yaw_degrees, double pitch_degrees) {
   const Rotation yaw = axis_rotation({0, 0, 1}, yaw_degrees * M_PI / 180);
   if (pitch_degrees == 0) return yaw;
-  const double len = length(direction);
+  const double len = length(across);
   if (!(len > 0)) return std::nullopt;
-  const Vec3 d = yaw(Vec3{direction.x / len, direction.y / len, 0});
-  // d x z: a positive turn about it lifts d toward the viewer.
-  const Vec3 across = normalized(cross(d, Vec3{0, 0, 1}));
-  return axis_rotation(across, pitch_degrees * M_PI / 180) * yaw;
+  return axis_rotation(yaw(across * (1 / len)), pitch_degrees * M_PI / 180) * yaw;
 }
 
 Rotation trackball_rotation(Vec2 from, Vec2 to, double radius) {
@@ -59,6 +56,8 @@ Rotation trackball_rotation(Vec2 from, Vec2 to, double radius) {
 void rotate_part(Part& part, Vec3 pivot, const Rotation& rotation) {
   for (Vec3& p : part.mesh.positions) p = pivot + rotation(p - pivot);
   for (Vec3& n : part.mesh.normals) n = rotation(n);
+  part.heading = rotation(part.heading);
+  part.across = rotation(part.across);
 }
 
 Part mirrored_part(const Part& part, Vec2 head) {
@@ -68,6 +67,9 @@ Part mirrored_part(const Part& part, Vec2 head) {
   for (Vec3& n : copy.mesh.normals) n.x = -n.x;
   for (Triangle& t : copy.mesh.triangles) std::swap(t[1], t[2]);
   copy.folds.clear();
+  // A mirror is not a rotation: across = heading x view axis changes sign with it.
+  copy.heading.x = -copy.heading.x;
+  copy.across = {copy.across.x, -copy.across.y, -copy.across.z};
   const std::size_t ring = copy.flat.boundary_count;
   if (ring == 0) return copy;
   // The mirror runs the ring clockwise: walk it backwards from the same first vertex.

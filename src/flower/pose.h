@@ -22,24 +22,25 @@ struct Rotation {
 Rotation axis_rotation(Vec3 axis, double radians);
 
 // Where a part points from the head, in the flower's face: the mean of its vertices,
-// less the head, in canvas x and y. Zero for a part centred on the head.
+// less the head, in canvas x and y.
 Vec2 part_direction(const Part& part, Vec2 head);
 
 // Yaw swings a part round the head in the flower's face (about the view axis, positive
-// counter-clockwise as the viewer sees it); pitch then tips it toward the viewer (about
-// the line through the head across its direction). Together they are the azimuth and
-// elevation of a camera without roll: the part never turns about its own length, the
-// "twist" section 8.3 leaves out. nullopt when a pitch is asked of a part with no
-// direction (centred on the head).
-std::optional<Rotation> yaw_pitch_rotation(Vec2 direction, double yaw_degrees, double pitch_degrees);
+// counter-clockwise as the viewer sees it); pitch then tips it toward the viewer, about
+// `across`, the line through the head across the part (Part::across: its heading x the
+// view axis), turned by the yaw. Together they are the azimuth and elevation of a camera
+// without roll: the part never turns about its own length, the "twist" section 8.3
+// leaves out, and pitches about one line add up. nullopt when a pitch is asked of a part
+// with no `across` (centred on the head).
+std::optional<Rotation> yaw_pitch_rotation(Vec3 across, double yaw_degrees, double pitch_degrees);
 
 // The virtual trackball (section 8.3's "power feature"; Bell's form): `from` and `to`,
 // relative to the head, lie on a ball of `radius` about it, or beyond its rim on the
 // hyperbolic sheet that joins it smoothly; the rotation takes the one to the other.
 Rotation trackball_rotation(Vec2 from, Vec2 to, double radius);
 
-// Turns the posed surface about `pivot`; the flat layout and its analysis are the part's
-// own and do not move.
+// Turns the posed surface, and the part's heading and across, about `pivot`; the flat
+// layout and its analysis are the part's own and do not move.
 void rotate_part(Part& part, Vec3 pivot, const Rotation& rotation);
 
 // The part mirrored about the vertical line x = head.x, posed surface and flat layout

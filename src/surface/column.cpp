@@ -25,6 +25,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
+#include <queue>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -214,6 +216,37 @@ void append_split(const Triangle& t, const std::array<std::uint32_t, 3>& mid, st
 
 }  // namespace
 
+// Every vertex's distance to the ring (the first `ring_size` vertices, in order), by a
+// Dijkstra sweep through the mesh that hands each vertex's nearest ring edge on to its
+// neighbours, who try it and the edges either side of it: O(V log V), where asking a
+// grid of the ring's edges costs a deep vertex every edge within its depth (O(V^1.5) on
+// a disc). It is exact wherever the nearest edge is reached through nearer vertices,
+// which is everywhere on a fine lattice but for ties between far parts of the ring.
+std::vector<double> ring_depths(const std::vector<Vec2>& v, std::size_t ring_size,
+                                const std::vector<std::vector<std::uint32_t>>& next) {
+  std::vector<double> depth(v.size(), INFINITY);
+  std::vector<std::uint32_t> edge(v.size(), kNone);
+  using Entry = std::pair<double, std::uint32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for (std::uint32_t i = 0; i < ring_size; ++i) depth[i] = 0, edge[i] = i, queue.push({0, i});
+  const auto n = static_cast<std::uint32_t>(ring_size);
+  while (!queue.empty()) {
+    const auto [d, u] = queue.top();
+    queue.pop();
+    if (d > depth[u]) continue;
+    for (std::uint32_t w : next[u]) {
+      if (w < ring_size) continue;
+      for (std::uint32_t e : {(edge[u] + n - 1) % n, edge[u], (edge[u] + 1) % n}) {
+        const double dw = distance_to_segment(v[w], v[e], v[(e + 1) % n]);
+        if (dw < depth[w]) depth[w] = dw, edge[w] = e, queue.push({dw, w});
+      }
+    }
+  }
+  for (double& d : depth)
+    if (!std::isfinite(d)) d = 0;  // a vertex no edge reaches (none in a connected mesh)
+  return depth;
+}
+
 FlatMesh column_layout(const std::vector<Vec2>& ring, double spacing) {
   // A collar of points a little inside each ring vertex, on the bisector of its corner,
   // and the lattice kept clear of it: the body's flanks stand almost upright there, and
@@ -271,11 +304,10 @@ Mesh3 build_column(const FlatMesh& flat, const FoldAnalysis& analysis, double pl
   // Step 2: the heights.
   Box2 box;
   for (const Vec2& p : flat.vertices) box.add(p);
-  std::vector<Segment> ring;
-  for (std::size_t i = 0; i < ring_size; ++i) ring.push_back({flat.vertices[i], flat.vertices[(i + 1) % ring_size]});
-  const SegmentGrid to_ring(std::move(ring), box);
-  std::vector<double> depth(front.size(), 0.0);  // d
-  for (std::size_t i = ring_size; i < front.size(); ++i) depth[i] = to_ring.distance(front[i]);
+  std::vector<std::vector<std::uint32_t>> next(front.size());
+  for (const Triangle& t : front_triangles)
+    for (int k = 0; k < 3; ++k) next[t[k]].push_back(t[(k + 1) % 3]), next[t[(k + 1) % 3]].push_back(t[k]);
+  const std::vector<double> depth = ring_depths(front, ring_size, next);  // d
 
   std::vector<Segment> axis = chordal_axis(analysis);
   if (axis.empty() && !front.empty()) {
@@ -289,9 +321,6 @@ Mesh3 build_column(const FlatMesh& flat, const FoldAnalysis& analysis, double pl
   // branches meet, and the raw radius would dent and lump the body there.
   std::vector<double> radius(front.size());
   for (std::size_t i = 0; i < front.size(); ++i) radius[i] = depth[i] + to_axis.distance(front[i]);
-  std::vector<std::vector<std::uint32_t>> next(front.size());
-  for (const Triangle& t : front_triangles)
-    for (int k = 0; k < 3; ++k) next[t[k]].push_back(t[(k + 1) % 3]), next[t[(k + 1) % 3]].push_back(t[k]);
   for (int pass = 0; pass < kRadiusSmoothing; ++pass) {
     std::vector<double> smoothed = radius;
     for (std::size_t i = 0; i < front.size(); ++i) {

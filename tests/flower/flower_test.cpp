@@ -284,6 +284,14 @@ std::string three_stroke_sepal(const std::string& operations) {
     "operations": [)" + operations + "]}";
 }
 
+TEST(BuildFlower, RefusesAThreeStrokePartWithBothEdgesOnOneSide) {
+  Problems problems;
+  EXPECT_FALSE(build(R"({"format": "orchid/1", "components": [{"id": "p", "kind": "petal",
+    "axis": [[0, 0], [20, 0]], "left": [[0, 0], [10, 5], [20, 0]], "right": [[0, 0], [10, 3], [20, 0]]}]})", problems));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems.list()[0].message.find("do not enclose a sheet"), std::string::npos);
+}
+
 TEST(Operations, FoldAThreeStrokePartByItsFlatLayoutAndCarryItsWarp) {
   Problems problems;
   auto plain = build(three_stroke_sepal(""), problems);

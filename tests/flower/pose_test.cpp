@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <set>
 
 #include "document/read_document.h"
@@ -18,9 +19,10 @@ void expect_near(Vec3 a, Vec3 b, double tolerance = 1e-12) {
 }
 
 TEST(YawPitch, SwingsRoundTheHeadThenTipsTowardTheViewer) {
-  const Rotation yaw = *yaw_pitch_rotation({1, 0}, 90, 0);
+  // A part heading along +x has across = heading x view axis = -y.
+  const Rotation yaw = *yaw_pitch_rotation({0, -1, 0}, 90, 0);
   expect_near(yaw({1, 0, 0}), {0, 1, 0});  // counter-clockwise, as the viewer sees it
-  const Rotation both = *yaw_pitch_rotation({1, 0}, 90, 30);
+  const Rotation both = *yaw_pitch_rotation({0, -1, 0}, 90, 30);
   expect_near(both({1, 0, 0}), {0, std::cos(M_PI / 6), std::sin(M_PI / 6)});
 }
 
@@ -31,7 +33,7 @@ TEST(YawPitch, NeverTwistsAPartAboutItsLength) {
     for (double yaw : {-150.0, -20.0, 0.0, 45.0, 170.0})
       for (double pitch : {-70.0, -5.0, 25.0, 89.0}) {
         const Vec2 d{std::cos(heading), std::sin(heading)};
-        const Rotation r = *yaw_pitch_rotation(d * 3.0, yaw, pitch);
+        const Rotation r = *yaw_pitch_rotation(cross(Vec3{d.x, d.y, 0}, Vec3{0, 0, 1}) * 3.0, yaw, pitch);
         const Vec3 across = r({-d.y, d.x, 0}), along = r({d.x, d.y, 0});
         EXPECT_NEAR(across.z, 0, 1e-12);
         EXPECT_NEAR(along.z, std::sin(pitch * M_PI / 180), 1e-12);
@@ -40,8 +42,8 @@ TEST(YawPitch, NeverTwistsAPartAboutItsLength) {
 }
 
 TEST(YawPitch, HasNoPitchDirectionForAPartCentredOnTheHead) {
-  EXPECT_FALSE(yaw_pitch_rotation({0, 0}, 0, 10).has_value());
-  EXPECT_TRUE(yaw_pitch_rotation({0, 0}, 10, 0).has_value());
+  EXPECT_FALSE(yaw_pitch_rotation({0, 0, 0}, 0, 10).has_value());
+  EXPECT_TRUE(yaw_pitch_rotation({0, 0, 0}, 10, 0).has_value());
 }
 
 TEST(Trackball, TurnsThePointUnderTheDragOntoTheDragsEnd) {
@@ -84,11 +86,6 @@ const Part& part_named(const Flower& f, const std::string& id) {
   return f.parts.at(0);
 }
 
-double heading(const Part& part, Vec2 head) {  // degrees from +y, counter-clockwise
-  const Vec2 d = part_direction(part, head);
-  return std::atan2(-d.x, d.y) * 180 / M_PI;
-}
-
 TEST(Mirror, CopiesThePartAboutTheHeadsVerticalAndKeepsItCounterClockwise) {
   Problems problems;
   auto f = with_ops(R"({"mirror": {"component": "s", "as": "s2"}}, {"mirror": {"component": "s2", "as": "s3"}})", problems);
@@ -123,19 +120,123 @@ TEST(Mirror, CopiesThePartAboutTheHeadsVerticalAndKeepsItCounterClockwise) {
   EXPECT_EQ(s3.mesh.triangles, s.mesh.triangles);
 }
 
+double heading_of(const Part& part) {  // degrees from +y, counter-clockwise
+  return std::atan2(-part.heading.x, part.heading.y) * 180 / M_PI;
+}
+
+// The parts' positions as the mirror about x = head_x would see them, sorted.
+std::vector<std::array<double, 3>> sorted_positions(const Part& part, double mirror_x = NAN) {
+  std::vector<std::array<double, 3>> out;
+  for (const Vec3& p : part.mesh.positions) out.push_back({std::isnan(mirror_x) ? p.x : 2 * mirror_x - p.x, p.y, p.z});
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(Mirror, CopiesEveryKindOfSurfaceWithItsFacesStillOutward) {
+  Problems problems;
+  auto f = build(R"({"format": "orchid/1", "head": [0, 0], "components": [
+    {"id": "t", "kind": "petal", "axis": [[-3, 0], [-30, 4]], "left": [[-3, 0], [-15, -6], [-30, 4]],
+     "right": [[-3, 0], [-15, 9], [-30, 4]], "modifiers": [{"across": 0.5, "curve": [[-1, 2], [0, 0], [1, 2]]}]},
+    {"id": "c", "kind": "column", "outline": [[-5, 1], [-1, 1], [-1, -6], [-3, -8], [-5, -6]]},
+    {"id": "l", "kind": "labellum", "profile": [[-9, -3], [-9, -12], [-5, -16], [-2, -12], [-2, -3]]}],
+    "operations": [{"crease": {"component": "t", "line": [[-20, -20], [-20, 20]], "side": [-25, 4], "angle": 40}},
+                   {"mirror": {"component": "t", "as": "t2"}}, {"mirror": {"component": "c", "as": "c2"}},
+                   {"mirror": {"component": "l", "as": "l2"}}]})", problems);
+  ASSERT_TRUE(f) << format_problem(problems.list().at(0));
+  for (const char* id : {"t", "c", "l"}) {
+    const Part &a = part_named(*f, id), &b = part_named(*f, std::string(id) + "2");
+    auto mirrored = sorted_positions(a, f->head.x), got = sorted_positions(b);
+    ASSERT_EQ(mirrored.size(), got.size()) << id;
+    const double dz = got[0][2] - mirrored[0][2];
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      EXPECT_NEAR(got[i][0], mirrored[i][0], 1e-9) << id;
+      EXPECT_NEAR(got[i][1], mirrored[i][1], 1e-9) << id;
+      EXPECT_NEAR(got[i][2] - mirrored[i][2], dz, 1e-9) << id;
+    }
+    // Each face turns the way its vertices' normals say, in the copy as in the original.
+    // (But for the few straddling the crease of the cupped petal: the crease is not an
+    // edge of the mesh, and the cup's lift turns with the sheet right past it.)
+    std::size_t agree[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      const Part& part = k ? b : a;
+      for (const Triangle& t : part.mesh.triangles) {
+        const auto& p = part.mesh.positions;
+        const Vec3 face = cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]);
+        const Vec3 n = part.mesh.normals[t[0]] + part.mesh.normals[t[1]] + part.mesh.normals[t[2]];
+        agree[k] += dot(face, n) > 0;
+      }
+    }
+    EXPECT_EQ(agree[0], agree[1]) << id;
+    EXPECT_GE(agree[0] + (std::string(id) == "t" ? 3 : 0), a.mesh.triangles.size()) << id;
+  }
+}
+
 TEST(Arrange, PlacesThreeSepalsAndTwoPetalsAtTheirAnglesRoundTheHead) {
   Problems problems;
   auto f = with_ops(R"({"arrange": {"sepal": "s", "petal": "p", "sepals": 130, "petals": 75}})", problems);
   ASSERT_TRUE(f) << format_problem(problems.list().at(0));
   ASSERT_EQ(f->parts.size(), 6u);
-  const Vec2 head = f->head;
-  EXPECT_NEAR(heading(part_named(*f, "s"), head), 0, 1e-9);
-  EXPECT_NEAR(heading(part_named(*f, "s-left"), head), 130, 1e-9);
-  EXPECT_NEAR(heading(part_named(*f, "s-right"), head), -130, 1e-9);
-  EXPECT_NEAR(heading(part_named(*f, "p"), head), 75, 1e-9);
-  EXPECT_NEAR(heading(part_named(*f, "p-right"), head), -75, 1e-9);
+  EXPECT_NEAR(heading_of(part_named(*f, "s")), 0, 1e-9);
+  EXPECT_NEAR(heading_of(part_named(*f, "s-left")), 130, 1e-9);
+  EXPECT_NEAR(heading_of(part_named(*f, "s-right")), -130, 1e-9);
+  EXPECT_NEAR(heading_of(part_named(*f, "p")), 75, 1e-9);  // drawn on the left, it stays there
+  EXPECT_NEAR(heading_of(part_named(*f, "p-mirror")), -75, 1e-9);
+  // Where the parts are, not only what they say: the dorsal sepal stands above the head,
+  // and each right part is its left one mirrored (less its own plane's offset in z).
+  const Part &dorsal = part_named(*f, "s"), &left = part_named(*f, "s-left"), &right = part_named(*f, "s-right");
+  const Vec2 up = part_direction(dorsal, f->head);
+  EXPECT_NEAR(up.x, 0, 1e-9);
+  EXPECT_GT(up.y, 5);
+  auto mirrored = sorted_positions(left, f->head.x), got = sorted_positions(right);
+  ASSERT_EQ(mirrored.size(), got.size());
+  const double dz = got[0][2] - mirrored[0][2];
+  EXPECT_GT(dz, 0);
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_NEAR(got[i][0], mirrored[i][0], 1e-9);
+    EXPECT_NEAR(got[i][1], mirrored[i][1], 1e-9);
+    EXPECT_NEAR(got[i][2] - mirrored[i][2], dz, 1e-12);
+  }
   EXPECT_EQ(part_named(*f, "s-left").kind, ComponentKind::Sepal);
-  EXPECT_EQ(part_named(*f, "p-right").layer, part_named(*f, "p").layer);
+  EXPECT_EQ(part_named(*f, "p-mirror").layer, part_named(*f, "p").layer);
+}
+
+TEST(Arrange, KeepsAPetalDrawnOnTheRightOnTheRightAndPointsASepalsAxisUp) {
+  // An asymmetric three-stroke sepal drawn pointing right, a petal drawn on the right.
+  Problems problems;
+  auto f = build(R"({"format": "orchid/1", "head": [0, 0], "components": [
+    {"id": "s", "kind": "sepal", "axis": [[3, 0], [30, 0]], "left": [[3, 0], [12, 12], [30, 0]],
+     "right": [[3, 0], [12, -3], [30, 0]]},
+    {"id": "p", "kind": "petal", "outline": [[3, -2], [16, -3], [22, 1], [12, 5], [2, 1]]}],
+    "operations": [{"arrange": {"sepal": "s", "petal": "p"}}]})", problems);
+  ASSERT_TRUE(f) << format_problem(problems.list().at(0));
+  EXPECT_NEAR(heading_of(part_named(*f, "p")), -80, 1e-9);
+  EXPECT_NEAR(heading_of(part_named(*f, "p-mirror")), 80, 1e-9);
+  // The axis's tip (ring vertex `resolution` of a three-stroke layout) is straight above
+  // the head, though the sheet's mean is not.
+  const Part& s = part_named(*f, "s");
+  const Vec3 tip = s.mesh.positions[30];
+  EXPECT_NEAR(tip.x, 0, 1e-9);
+  EXPECT_NEAR(tip.y, 27, 1e-9);  // snapped: the axis's base on the head
+  EXPECT_GT(std::fabs(part_direction(s, f->head).x), 1);
+}
+
+TEST(Rotate, PitchesAddUpAndNeedADirection) {
+  Problems problems;
+  auto twice = with_ops(R"({"rotate": {"component": "s", "pitch": 100}}, {"rotate": {"component": "s", "pitch": 30}})", problems);
+  auto once = with_ops(R"({"rotate": {"component": "s", "pitch": 130}})", problems);
+  ASSERT_TRUE(twice && once);
+  const Part &a = part_named(*twice, "s"), &b = part_named(*once, "s");
+  for (std::size_t i = 0; i < a.mesh.positions.size(); ++i)
+    EXPECT_NEAR(length(a.mesh.positions[i] - b.mesh.positions[i]), 0, 1e-9);
+  // A square centred on the head has no direction to pitch in, however it is rounded.
+  Problems centred;
+  auto doc = read_document(SourceFile("f.json", R"({"format": "orchid/1", "head": [0, 0], "components": [
+    {"id": "q", "kind": "cutout", "outline": [[-1, -1], [1, -1], [1.0001, 1], [-1, 1]]}],
+    "operations": [{"rotate": {"component": "q", "pitch": 60}}]})"), centred);
+  ASSERT_TRUE(doc);
+  EXPECT_FALSE(build_flower(*doc, centred));
+  ASSERT_EQ(centred.size(), 1u);
+  EXPECT_NE(centred.list()[0].message.find("centred on the head"), std::string::npos);
 }
 
 TEST(Layers, GiveEveryPartItsOwnPlaneInLayerOrder) {
@@ -202,6 +303,15 @@ TEST(Poses, ReportWhatCannotBeDoneWhereItIsAsked) {
             std::string::npos);
   EXPECT_NE(only(R"({"rotate": {"component": "u", "yaw": 9}})").find("no component 'u'"), std::string::npos);
   EXPECT_NE(only(R"({"arrange": {"sepal": "s", "petal": "q"}})").find("no component 'q'"), std::string::npos);
+  EXPECT_NE(only(R"({"arrange": {"sepal": "s", "petal": "s"}})").find("two different parts"), std::string::npos);
+  EXPECT_NE(only(R"({"mirror": {"component": "p", "as": "s-right"}}, {"arrange": {"sepal": "s", "petal": "p"}})")
+                .find("an arrange names its copies 's-left', 's-right' and 'p-mirror', but there is already"),
+            std::string::npos);
+  const std::string long_id(63, 'x');
+  EXPECT_NE(only(R"({"mirror": {"component": "p", "as": ")" + long_id + R"("}}, {"arrange": {"sepal": "s", "petal": ")" +
+                 long_id + R"("}})")
+                .find("longer than an id may be"),
+            std::string::npos);
   // Names a copy makes can be used after it, not before.
   Problems problems;
   EXPECT_TRUE(with_ops(R"({"mirror": {"component": "lip", "as": "lip2"}}, {"rotate": {"component": "lip2", "yaw": 5}})",
