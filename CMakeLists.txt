@@ -44,6 +44,7 @@ add_library(orchid STATIC
   src/geometry/polyline.cpp
   src/geometry/ring_crossing.cpp
   src/geometry/mesh_normals.cpp
+  src/geometry/ring_order.cpp
   src/document/source.cpp
   src/document/json_tree.cpp
   src/document/document.cpp

@@ -290,8 +290,9 @@ bool apply_operations(const std::vector<std::pair<std::size_t, const Operation*>
   // Children before parents (a parent's fold then carries its folded children along),
   // creases among them by where their pieces nest; otherwise in order.
   std::stable_sort(plan.begin(), plan.end(), [](const PlannedFold& x, const PlannedFold& y) { return x.depth > y.depth; });
-  std::vector<Vec3> flat3;
-  for (Vec2 p : part.flat.vertices) flat3.push_back({p.x, p.y, plane_z});
+  std::vector<Vec3> flat3;  // the unfolded sheet, for the stretch figures
+  if (fold_stretch)
+    for (Vec2 p : part.flat.vertices) flat3.push_back({p.x, p.y, plane_z});
   // Where each vertex hangs from: itself, until a fold moves it; then the foot of its
   // flat position on that fold's axis, so that a later (parent) fold carries the folded
   // child as a whole from its hinge instead of bending it again.

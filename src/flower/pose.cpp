@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "geometry/ring_order.h"
+
 namespace orchid {
 
 Rotation Rotation::operator*(const Rotation& o) const {
@@ -65,28 +67,16 @@ Part mirrored_part(const Part& part, Vec2 head) {
   const double axis2 = 2 * head.x;
   for (Vec3& p : copy.mesh.positions) p.x = axis2 - p.x;
   for (Vec3& n : copy.mesh.normals) n.x = -n.x;
-  for (Triangle& t : copy.mesh.triangles) std::swap(t[1], t[2]);
+  for (Vec2& p : copy.flat.vertices) p.x = axis2 - p.x;
+  // The mirror runs the ring clockwise and turns every face over: both put back.
+  reverse_ring(copy.flat, copy.mesh);
   copy.folds.clear();
   // A mirror is not a rotation: across = heading x view axis changes sign with it.
   copy.heading.x = -copy.heading.x;
   copy.across = {copy.across.x, -copy.across.y, -copy.across.z};
   const std::size_t ring = copy.flat.boundary_count;
-  if (ring == 0) return copy;
-  // The mirror runs the ring clockwise: walk it backwards from the same first vertex.
-  // The posed surface shares the layout's vertex numbering, so it is renumbered alike.
-  auto renumber = [ring](std::uint32_t k) { return k == 0 || k >= ring ? k : static_cast<std::uint32_t>(ring - k); };
-  auto permute = [&](auto& values) {
-    auto old = values;
-    for (std::uint32_t k = 0; k < ring; ++k) values[renumber(k)] = old[k];
-  };
-  for (Vec2& p : copy.flat.vertices) p.x = axis2 - p.x;
-  permute(copy.flat.vertices);
-  permute(copy.mesh.positions);
-  permute(copy.mesh.normals);
-  permute(copy.mesh.uvs);
-  for (Triangle& t : copy.mesh.triangles) t = {renumber(t[0]), renumber(t[1]), renumber(t[2])};
-  for (Triangle& t : copy.flat.triangles) t = {renumber(t[0]), renumber(t[2]), renumber(t[1])};
-  copy.analysis = analyze_folds({copy.flat.vertices.begin(), copy.flat.vertices.begin() + static_cast<std::ptrdiff_t>(ring)}, head);
+  if (ring > 0)
+    copy.analysis = analyze_folds({copy.flat.vertices.begin(), copy.flat.vertices.begin() + static_cast<std::ptrdiff_t>(ring)}, head);
   return copy;
 }
 

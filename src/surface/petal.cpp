@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "geometry/polyline.h"
+#include "geometry/ring_order.h"
 
 namespace orchid {
 namespace {
@@ -100,22 +101,12 @@ PetalSurface build_petal(const std::vector<Vec2>& axis, const std::vector<Vec2>&
   out.outline.assign(out.layout.vertices.begin(), out.layout.vertices.begin() + static_cast<std::ptrdiff_t>(n) * 2);
   // Edges drawn on the wrong sides make a clockwise sheet, facing away: turned over, so
   // the layout is counter-clockwise as a cutout's is (the ring keeps its first vertex).
+  out.mesh.triangles = out.layout.triangles;
   if (signed_area(out.outline) < 0) {
-    std::reverse(out.outline.begin() + 1, out.outline.end());
-    std::vector<std::uint32_t> ring_map(count);
-    for (std::uint32_t k = 0; k < count; ++k) ring_map[k] = k == 0 || k >= 2 * n ? k : 2 * n - k;
-    auto remap = [&](auto& values) {
-      auto copy = values;
-      for (std::uint32_t k = 0; k < count; ++k) values[ring_map[k]] = copy[k];
-    };
-    remap(out.layout.vertices);
-    remap(out.mesh.positions);
-    remap(out.mesh.normals);
-    remap(out.mesh.uvs);
-    for (Triangle& t : out.layout.triangles) t = {ring_map[t[0]], ring_map[t[2]], ring_map[t[1]]};
+    reverse_ring(out.layout, out.mesh);
+    out.outline.assign(out.layout.vertices.begin(), out.layout.vertices.begin() + static_cast<std::ptrdiff_t>(n) * 2);
     for (Vec3& normal : out.mesh.normals) normal = normal * -1;
   }
-  out.mesh.triangles = out.layout.triangles;
   return out;
 }
 
