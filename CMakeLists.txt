@@ -89,6 +89,7 @@ add_executable(orchidc
   cli/analyze.cpp
   cli/compare.cpp
   cli/schema.cpp
+  cli/load.cpp
 )
 target_link_libraries(orchidc PRIVATE orchid CLI11::CLI11)
 

@@ -18,13 +18,6 @@
 namespace orchid::cli {
 namespace {
 
-struct CompareArgs {
-  std::string a, b, diff;
-  double tolerance = 1e-6;  // metres
-  double threshold = 0.1;   // per channel, 0..1
-  double percent = 0.2;     // of the pixels
-};
-
 enum class Kind { Mesh, Image, Unknown };
 
 Kind kind_of(const std::string& path) {
@@ -93,6 +86,8 @@ int compare_image_files(const CompareArgs& args) {
   return equal ? kOk : kDiffer;
 }
 
+}  // namespace
+
 int run_compare(const CompareArgs& args) {
   const Kind ka = kind_of(args.a), kb = kind_of(args.b);
   if (ka == Kind::Unknown || ka != kb) {
@@ -105,32 +100,6 @@ int run_compare(const CompareArgs& args) {
     return kUsage;
   }
   return ka == Kind::Mesh ? compare_mesh_files(args) : compare_image_files(args);
-}
-
-}  // namespace
-
-void add_compare(CLI::App& app, int& exit_code) {
-  auto args = std::make_shared<CompareArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "compare",
-      "Compare A with B and print one line that says how much they differ; exit 0 when they\n"
-      "are equal, 1 when they differ.\n"
-      "  glTF (.gltf, .glb): meshes matched by node name; the order of vertices and triangles is\n"
-      "    ignored; every vertex must have its match within --tolerance (metres).\n"
-      "  PNG: through OpenImageIO; equal when at most --percent of the pixels have a channel off\n"
-      "    by more than --threshold (0 to 1); --diff writes the difference, brightened 4x.\n\n"
-      "Examples:\n  orchidc compare golden/flower-expected.glb out/flower.glb\n"
-      "  orchidc compare expected.png actual.png --diff diff.png");
-  cmd->add_option("A", args->a, "the expected file")->required();
-  cmd->add_option("B", args->b, "the actual file")->required();
-  cmd->add_option("--tolerance", args->tolerance, "glTF: largest distance between matched vertices, metres")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
-  cmd->add_option("--threshold", args->threshold, "PNG: largest difference of a channel, 0 to 1")
-      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--percent", args->percent, "PNG: share of pixels allowed over the threshold, percent")
-      ->capture_default_str()->check(CLI::Range(0.0, 100.0));
-  cmd->add_option("--diff", args->diff, "PNG: write the difference image here");
-  cmd->callback([args, &exit_code] { exit_code = run_compare(*args); });
 }
 
 }  // namespace orchid::cli

@@ -1,6 +1,7 @@
 // orchidc render DOC -o OUT.png: a PNG with an automatic camera, rendered by POV-Ray.
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "commands.h"
@@ -12,18 +13,21 @@
 namespace orchid::cli {
 namespace {
 
-struct RenderArgs {
-  std::vector<std::string> ops;
-  std::string document, output, view = "three-quarter", size = "800x600", quality = "final", scene;
-  double timeout = 600;
+struct Size {
+  int width, height;
 };
 
-bool parse_size(const std::string& text, int& w, int& h) {
-  char x = 0;
-  char rest = 0;
-  return std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) == 3 && (x == 'x' || x == 'X') && w >= 16 &&
-         h >= 16 && w <= 8192 && h <= 8192;
+// "WIDTHxHEIGHT", each 16 to 8192.
+std::optional<Size> parse_size(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, rest = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) == 3 && (x == 'x' || x == 'X') && w >= 16 &&
+      h >= 16 && w <= 8192 && h <= 8192)
+    return Size{w, h};
+  return std::nullopt;
 }
+
+}  // namespace
 
 int run_render(const RenderArgs& args) {
   PovOptions pov;
@@ -31,10 +35,12 @@ int run_render(const RenderArgs& args) {
     std::fprintf(stderr, "orchidc render: error: --view must be front, three-quarter, side or top, not '%s'\n", args.view.c_str());
     return kUsage;
   }
-  if (!parse_size(args.size, pov.width, pov.height)) {
+  const auto size = parse_size(args.size);
+  if (!size) {
     std::fprintf(stderr, "orchidc render: error: --size must be WIDTHxHEIGHT, each 16 to 8192, not '%s'\n", args.size.c_str());
     return kUsage;
   }
+  pov.width = size->width, pov.height = size->height;
   if (!parse_quality(args.quality, pov.quality)) {
     std::fprintf(stderr, "orchidc render: error: --quality must be draft or final, not '%s'\n", args.quality.c_str());
     return kUsage;
@@ -56,34 +62,13 @@ int run_render(const RenderArgs& args) {
   auto flower = load_flower(args.document, args.ops, problems);
   if (!flower) return report(problems);
   const std::string scene = write_pov(*flower, pov);
-  const std::string png = render_png(scene, pov, args.timeout, problems);
-  if (png.empty()) return report(problems);
+  const auto png = render_png(scene, pov, args.timeout, problems);
+  if (!png) return report(problems);
   OutputSet files;
-  if (!files.stage(args.output, png, problems)) return report(problems);
+  if (!files.stage(args.output, *png, problems)) return report(problems);
   if (!args.scene.empty() && !files.stage(args.scene, scene, problems)) return report(problems);
   if (!files.commit(problems)) return report(problems);
   return kOk;
-}
-
-}  // namespace
-
-void add_render(CLI::App& app, int& exit_code) {
-  auto args = std::make_shared<RenderArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "render",
-      "Render DOC to a PNG with POV-Ray (run with no display, in a temporary folder), with a\n"
-      "camera and lights that frame the whole flower. Needs POV-Ray 3.7 on PATH (exit 69 if not)\n"
-      "or in $ORCHID_POVRAY.\n\n"
-      "Example:\n  orchidc render samples/cutout-flower.json -o flower.png --view front --size 1200x900");
-  cmd->add_option("DOC", args->document, "the orchid document (JSON, format \"orchid/1\")")->required();
-  cmd->add_option("-o,--output", args->output, "the PNG to write")->required();
-  cmd->add_option("--view", args->view, "front, three-quarter, side or top")->capture_default_str();
-  cmd->add_option("--size", args->size, "WIDTHxHEIGHT in pixels")->capture_default_str();
-  cmd->add_option("--quality", args->quality, "draft (hard shadows, no anti-aliasing) or final")->capture_default_str();
-  cmd->add_option("--timeout", args->timeout, "seconds before POV-Ray is stopped")->capture_default_str();
-  cmd->add_option("--scene", args->scene, "also write the POV-Ray scene to this file");
-  add_ops_option(cmd, args->ops);
-  cmd->callback([args, &exit_code] { exit_code = run_render(*args); });
 }
 
 }  // namespace orchid::cli
