@@ -1,7 +1,7 @@
 // Exit codes of DESIGN.md section 5 (the BSD sysexits values).
 #pragma once
 
-#include "document/source.h"
+#include "base/problems.h"
 
 namespace orchid::cli {
 

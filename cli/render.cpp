@@ -31,7 +31,8 @@ std::optional<Size> parse_size(const std::string& text) {
 
 int run_render(const RenderArgs& args) {
   PovOptions pov;
-  if (!parse_view(args.view, pov.view)) {
+  const auto view = parse_view(args.view);
+  if (!view) {
     std::fprintf(stderr, "orchidc render: error: --view must be front, three-quarter, side or top, not '%s'\n", args.view.c_str());
     return kUsage;
   }
@@ -40,11 +41,13 @@ int run_render(const RenderArgs& args) {
     std::fprintf(stderr, "orchidc render: error: --size must be WIDTHxHEIGHT, each 16 to 8192, not '%s'\n", args.size.c_str());
     return kUsage;
   }
-  pov.width = size->width, pov.height = size->height;
-  if (!parse_quality(args.quality, pov.quality)) {
+  pov.view = *view, pov.width = size->width, pov.height = size->height;
+  const auto quality = parse_quality(args.quality);
+  if (!quality) {
     std::fprintf(stderr, "orchidc render: error: --quality must be draft or final, not '%s'\n", args.quality.c_str());
     return kUsage;
   }
+  pov.quality = *quality;
   if (!args.scene.empty() && (args.scene == args.output || !ends_with(args.scene, ".pov"))) {
     std::fprintf(stderr, "orchidc render: error: --scene must be a .pov file other than the output, not '%s'\n",
                  args.scene.c_str());

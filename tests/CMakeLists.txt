@@ -9,10 +9,10 @@ target_link_libraries(orchid_test_support PUBLIC orchid GTest::gtest)
 add_executable(orchid_tests
   geometry/polyline_test.cpp
   geometry/ring_crossing_test.cpp
+  cgal/triangulate_test.cpp
   document/json_tree_test.cpp
   document/read_document_test.cpp
   preprocess/outline_test.cpp
-  cutout/triangulate_test.cpp
   cutout/lattice_test.cpp
   cutout/cutout_surface_test.cpp
   cutout/fold_analysis_test.cpp
@@ -27,7 +27,9 @@ add_executable(orchid_tests
   export/gltf_writer_test.cpp
   export/pov_writer_test.cpp
   export/output_file_test.cpp
-  render/camera_test.cpp
+  scene/view_test.cpp
+  scene/quality_test.cpp
+  scene/camera_test.cpp
   render/png_chunks_test.cpp
   compare/mesh_compare_test.cpp
 )
@@ -60,3 +62,7 @@ endforeach()
 add_test(NAME fuzz_document_corpus COMMAND fuzz_document_replay ${CMAKE_SOURCE_DIR}/samples
          ${CMAKE_SOURCE_DIR}/tests/data/bad ${CMAKE_SOURCE_DIR}/tests/data/fuzz)
 add_test(NAME fuzz_gltf_corpus COMMAND fuzz_gltf_replay ${CMAKE_SOURCE_DIR}/golden)
+
+# The stages' order, as the build enforces it, and the include graph as a newcomer reads it.
+add_subdirectory(layering)
+add_test(NAME include_graph COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/include_graph_test.py ${CMAKE_SOURCE_DIR})

@@ -3,7 +3,7 @@
 #include "cutout/cutout_surface.h"
 
 #include "cutout/lattice.h"
-#include "cutout/triangulate.h"
+#include "cgal/triangulate.h"
 
 namespace orchid {
 

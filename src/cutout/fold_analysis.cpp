@@ -10,7 +10,7 @@
 #include <limits>
 #include <unordered_map>
 
-#include "cutout/triangulate.h"
+#include "cgal/triangulate.h"
 #include "geometry/polyline.h"
 
 namespace orchid {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "document/source.h"
+#include "base/problems.h"
 #include "geometry/vec.h"
 
 namespace orchid {

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "document/source.h"
+#include "base/problems.h"
 
 namespace orchid {
 

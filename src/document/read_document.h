@@ -7,7 +7,7 @@
 #include <string>
 
 #include "document/document.h"
-#include "document/source.h"
+#include "base/problems.h"
 
 namespace orchid {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "document/source.h"
+#include "base/problems.h"
 #include "geometry/mesh.h"
 
 namespace orchid {

@@ -9,15 +9,6 @@
 
 namespace orchid {
 
-const char* quality_name(Quality quality) { return quality == Quality::Draft ? "draft" : "final"; }
-
-bool parse_quality(const std::string& text, Quality& quality) {
-  if (text == "draft") quality = Quality::Draft;
-  else if (text == "final") quality = Quality::Final;
-  else return false;
-  return true;
-}
-
 std::string pov_identifier(const std::string& id, std::size_t index) {
   std::string out = "P" + std::to_string(index) + "_";
   for (char c : id) {

@@ -6,16 +6,10 @@
 #include <string>
 
 #include "flower/flower.h"
-#include "render/camera.h"
+#include "scene/camera.h"
+#include "scene/quality.h"
 
 namespace orchid {
-
-enum class Quality {
-  Draft,  // point lights, hard shadows
-  Final,  // an area light for soft shadows
-};
-const char* quality_name(Quality quality);
-bool parse_quality(const std::string& text, Quality& quality);
 
 struct PovOptions {
   View view = View::ThreeQuarter;

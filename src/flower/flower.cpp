@@ -11,7 +11,7 @@
 
 #include "cutout/cutout_surface.h"
 #include "cutout/lattice.h"
-#include "cutout/triangulate.h"
+#include "cgal/ring_is_simple.h"
 #include "geometry/mesh_normals.h"
 #include "geometry/polyline.h"
 #include "preprocess/outline.h"

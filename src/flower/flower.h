@@ -8,7 +8,7 @@
 
 #include "cutout/fold_analysis.h"
 #include "document/document.h"
-#include "document/source.h"
+#include "base/problems.h"
 #include "geometry/mesh.h"
 
 namespace orchid {

@@ -1,5 +1,5 @@
 // Locating a self-crossing of an outline (the check itself is CGAL::is_simple_2,
-// in cutout/triangulate.cpp; this says where, for the error message).
+// in cgal/cgal.cpp; this says where, for the error message).
 #include "geometry/ring_crossing.h"
 
 #include <algorithm>

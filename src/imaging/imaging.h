@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "document/source.h"
+#include "base/problems.h"
 
 namespace orchid {
 

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "cutout/triangulate.h"
+#include "cgal/ring_is_simple.h"
 #include "geometry/polyline.h"
 #include "geometry/ring_crossing.h"
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "document/source.h"
-#include "export/pov_writer.h"
+#include "base/problems.h"
+#include "scene/quality.h"
 
 namespace orchid {
 

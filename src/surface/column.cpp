@@ -32,7 +32,7 @@
 #include <vector>
 
 #include "cutout/lattice.h"
-#include "cutout/triangulate.h"
+#include "cgal/triangulate.h"
 #include "geometry/mesh_normals.h"
 #include "geometry/polyline.h"
 

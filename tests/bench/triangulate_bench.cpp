@@ -5,7 +5,7 @@
 
 #include "bench_shapes.h"
 #include "cutout/lattice.h"
-#include "cutout/triangulate.h"
+#include "cgal/triangulate.h"
 #include "preprocess/outline.h"
 
 namespace orchid {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "cutout/triangulate.h"
+#include "cgal/ring_is_simple.h"
 #include "geometry/polyline.h"
 #include "shapes.h"
 

@@ -1,4 +1,5 @@
-#include "cutout/triangulate.h"
+#include "cgal/ring_is_simple.h"
+#include "cgal/triangulate.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "render/camera.h"
+#include "scene/camera.h"
 
 #include <gtest/gtest.h>
 
@@ -62,12 +62,6 @@ TEST(FrameFlowerFront, LooksAlongMinusZAtTheCentre) {
   EXPECT_NEAR(c.look_at.x, -0.010, 1e-9);  // the centre of x from -30 to 10 mm
 }
 
-TEST(ParseView, KnowsTheFourViews) {
-  View v;
-  EXPECT_TRUE(parse_view("three-quarter", v));
-  EXPECT_EQ(v, View::ThreeQuarter);
-  EXPECT_FALSE(parse_view("isometric", v));
-}
 
 }  // namespace
 }  // namespace orchid

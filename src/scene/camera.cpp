@@ -1,29 +1,10 @@
 // Automatic framing: every vertex is fitted in perspective, with a margin.
-#include "render/camera.h"
+#include "scene/camera.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace orchid {
-
-const char* view_name(View view) {
-  switch (view) {
-    case View::Front: return "front";
-    case View::ThreeQuarter: return "three-quarter";
-    case View::Side: return "side";
-    case View::Top: return "top";
-  }
-  return "front";
-}
-
-bool parse_view(const std::string& text, View& view) {
-  for (View v : {View::Front, View::ThreeQuarter, View::Side, View::Top})
-    if (text == view_name(v)) {
-      view = v;
-      return true;
-    }
-  return false;
-}
 
 namespace {
 

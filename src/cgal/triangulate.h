@@ -1,5 +1,6 @@
-// Constrained Delaunay triangulation of an outline (sculpture paper, section 6.1),
-// the only code that touches CGAL. Its types never leave triangulate.cpp.
+// Constrained Delaunay triangulation of an outline (sculpture paper, section 6.1), by
+// CGAL. Implemented in cgal/cgal.cpp, the one translation unit that includes CGAL; its
+// types never leave it.
 #pragma once
 
 #include <vector>
@@ -8,10 +9,6 @@
 #include "geometry/vec.h"
 
 namespace orchid {
-
-// CGAL::is_simple_2 on the ring: no two edges meet except neighbours at their shared
-// point. O(n log n).
-bool ring_is_simple(const std::vector<Vec2>& ring);
 
 // Triangulates the region inside `ring` (a simple, counter-clockwise ring of at least
 // three points) with every ring edge kept as a constraint, and with the `interior`

@@ -1,7 +1,10 @@
-// Constrained Delaunay triangulation with CGAL (Epick kernel); sculpture paper
-// section 6.1 (the cutout surface) and 6.6 (level of detail). This is the one
-// translation unit that includes CGAL: it costs ~15 s of compile time per unit.
-#include "cutout/triangulate.h"
+// Everything orchidc asks of CGAL (Epick kernel), in the one translation unit that
+// includes it, since it costs ~15 s of compile time per unit (DESIGN.md section 2): the
+// constrained Delaunay triangulation of cgal/triangulate.h (sculpture paper section
+// 6.1, the cutout surface, and 6.6, level of detail) and the simplicity test of
+// cgal/ring_is_simple.h. Built as its own target, with CGAL's flags private to it.
+#include "cgal/ring_is_simple.h"
+#include "cgal/triangulate.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -1,29 +1,15 @@
-// Source files and the problems found in them: every problem names its file, line,
-// column and (where there is one) component, as DESIGN.md section 5 asks.
+// The problems found in inputs, the one way the library fails: every problem names its
+// file, line, column and (where there is one) component, as DESIGN.md section 5 asks.
+// The library never prints; the command line maps a problem's kind to its exit code.
 #pragma once
 
 #include <cstddef>
 #include <string>
 #include <vector>
 
+#include "base/source_file.h"
+
 namespace orchid {
-
-// A whole input file in memory, with the byte offset of each line start.
-class SourceFile {
- public:
-  SourceFile(std::string path, std::string text);
-  const std::string& path() const { return path_; }
-  const std::string& text() const { return text_; }
-  // 1-based line and column (columns count UTF-8 characters) of a byte offset.
-  struct LineColumn {
-    std::size_t line, column;
-  };
-  LineColumn line_column(std::size_t offset) const;
-
- private:
-  std::string path_, text_;
-  std::vector<std::size_t> line_starts_;
-};
 
 // What kind of failure a problem is; the command line maps each to an exit code.
 enum class ProblemKind {

@@ -1,17 +1,14 @@
-// An automatic camera (and lights) that frame the whole flower, for each named view.
+// An automatic camera that frames the whole flower, for each named view; the POV-Ray
+// scene places its lights by it (DESIGN.md section 4).
 #pragma once
 
 #include <string>
 
 #include "flower/flower.h"
 #include "geometry/vec.h"
+#include "scene/view.h"
 
 namespace orchid {
-
-enum class View { Front, ThreeQuarter, Side, Top };
-const char* view_name(View view);
-// "front", "three-quarter", "side", "top"; false for anything else.
-bool parse_view(const std::string& text, View& view);
 
 // In glTF coordinates: metres, right-handed, +Y up, the front of the flower facing +Z.
 struct Camera {

@@ -1,0 +1,119 @@
+# The pipeline of DESIGN.md section 1, one static library per stage, each linked to the
+# stages below it only. Every stage's headers are reached through an include root of
+# its own (build/stages/STAGE/STAGE -> src/STAGE), and a target sees only the roots of
+# the stages it links, so an include that runs back up the pipeline, or sideways to a
+# stage not below, fails to build (tests/layering/ shows it).
+
+function(orchid_stage stage)
+  cmake_parse_arguments(STAGE "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_library(orchid_${stage} STATIC ${STAGE_SOURCES})
+  set(root ${CMAKE_BINARY_DIR}/stages/${stage})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${stage} ${root}/${stage} SYMBOLIC)
+  target_include_directories(orchid_${stage} PUBLIC ${root})
+  list(TRANSFORM STAGE_DEPENDS PREPEND orchid_)
+  target_link_libraries(orchid_${stage} PUBLIC ${STAGE_DEPENDS})
+endfunction()
+
+# Problems with a place, source files, the version: what every stage may report with.
+orchid_stage(base SOURCES base/source_file.cpp base/problems.cpp)
+target_include_directories(orchid_base PUBLIC ${ORCHID_GENERATED})  # version.h
+
+orchid_stage(geometry SOURCES
+  geometry/polyline.cpp
+  geometry/ring_crossing.cpp
+  geometry/mesh_normals.cpp
+  geometry/ring_order.cpp)
+
+# The only CGAL user. CGAL's compile definitions (CGAL_USE_GMPXX and the rest) and the
+# -frounding-math GCC needs for its predicates stay private to this one unit.
+orchid_stage(cgal SOURCES cgal/cgal.cpp DEPENDS geometry)
+target_link_libraries(orchid_cgal PRIVATE CGAL::CGAL)
+target_compile_options(orchid_cgal PRIVATE -frounding-math)
+
+# The JSON Schema is a file of its own (readable, diffable) embedded at build time.
+add_custom_command(
+  OUTPUT ${ORCHID_GENERATED}/schema_text.inc
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_SOURCE_DIR}/src/document/schema.json
+          -DOUT=${ORCHID_GENERATED}/schema_text.inc -P ${CMAKE_SOURCE_DIR}/scripts/embed.cmake
+  DEPENDS ${CMAKE_SOURCE_DIR}/src/document/schema.json ${CMAKE_SOURCE_DIR}/scripts/embed.cmake
+  COMMENT "Embedding the JSON Schema")
+orchid_stage(document SOURCES
+  document/json_tree.cpp
+  document/document.cpp
+  document/read_document.cpp
+  document/schema.cpp
+  ${ORCHID_GENERATED}/schema_text.inc
+  DEPENDS base geometry)
+target_include_directories(orchid_document PRIVATE ${ORCHID_GENERATED})  # schema_text.inc
+target_link_libraries(orchid_document PRIVATE nlohmann_json::nlohmann_json)  # json_tree.cpp only
+
+orchid_stage(preprocess SOURCES preprocess/outline.cpp DEPENDS geometry cgal)
+
+orchid_stage(cutout SOURCES
+  cutout/lattice.cpp
+  cutout/cutout_surface.cpp
+  cutout/fold_analysis.cpp
+  DEPENDS geometry cgal)
+
+orchid_stage(surface SOURCES
+  surface/bspline.cpp
+  surface/petal.cpp
+  surface/labellum.cpp
+  surface/column.cpp
+  DEPENDS geometry cgal cutout document)
+
+orchid_stage(sculpt SOURCES
+  sculpt/fold.cpp
+  sculpt/snap.cpp
+  DEPENDS geometry cutout document)
+
+orchid_stage(flower SOURCES
+  flower/flower.cpp
+  flower/pose.cpp
+  DEPENDS base document preprocess cutout surface sculpt)
+
+# Camera framing, views and render quality: shared by the glTF and POV-Ray writers.
+orchid_stage(scene SOURCES
+  scene/view.cpp
+  scene/quality.cpp
+  scene/camera.cpp
+  DEPENDS flower)
+
+# tinygltf's header is included by gltf_writer.cpp and gltf_reader.cpp only.
+orchid_stage(export SOURCES
+  export/gltf_writer.cpp
+  export/gltf_reader.cpp
+  export/pov_writer.cpp
+  export/analysis_writer.cpp
+  export/output_file.cpp
+  DEPENDS base scene)
+target_link_libraries(orchid_export PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+
+# Loads orchidc-imaging.so on demand: no OpenImageIO here (see the module below).
+orchid_stage(imaging SOURCES imaging/imaging.cpp DEPENDS base)
+target_link_libraries(orchid_imaging PRIVATE ${CMAKE_DL_LIBS})
+
+orchid_stage(render SOURCES
+  render/png_chunks.cpp
+  render/povray.cpp
+  DEPENDS base scene)
+
+orchid_stage(compare SOURCES compare/mesh_compare.cpp DEPENDS export imaging)
+
+# The whole library, for the executable, the tests and the benchmarks.
+add_library(orchid INTERFACE)
+target_link_libraries(orchid INTERFACE orchid_compare orchid_render orchid_export orchid_imaging)
+
+# The image module: the only code that links OpenImageIO, dlopen'ed by orchidc when an
+# image is first touched, so that a build to .glb or .pov never pays OpenImageIO's start-up.
+# Debian's OpenImageIOConfig.cmake names /usr/include/opencv4, which only exists with
+# OpenCV's headers installed; the library itself is all this module needs.
+find_path(OIIO_INCLUDE_DIR OpenImageIO/imagebuf.h REQUIRED)
+find_library(OIIO_LIBRARY OpenImageIO REQUIRED)
+find_library(OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
+add_library(orchidc-imaging MODULE imaging/oiio_module.cpp)
+set_target_properties(orchidc-imaging PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_include_directories(orchidc-imaging PRIVATE ${CMAKE_BINARY_DIR}/stages/imaging ${OIIO_INCLUDE_DIR})
+target_link_libraries(orchidc-imaging PRIVATE ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY})
