@@ -23,9 +23,20 @@ void add_ops_option(CLI::App* cmd, std::vector<std::string>& ops) {
                   "document's; repeat for several, applied in order");
 }
 
+// A subcommand over DOC with --ops files, and with repeated -o outputs when `args`
+// has them (build and analyze).
+template <class Args>
+CLI::App* add_document_command(CLI::App& app, const char* name, const char* help, Args& args, const char* outputs) {
+  CLI::App* cmd = app.add_subcommand(name, help);
+  cmd->add_option("DOC", args.document, kDocument)->required();
+  if (outputs) cmd->add_option("-o,--output", args.outputs, outputs)->required();
+  add_ops_option(cmd, args.ops);
+  return cmd;
+}
+
 void add_build(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<BuildArgs>();
-  CLI::App* cmd = app.add_subcommand(
+  CLI::App* cmd = add_document_command(app,
       "build",
       "Build a flower: read DOC, make every component's surface, and write each -o OUT.\n"
       "The format follows OUT's extension:\n"
@@ -34,10 +45,8 @@ void add_build(CLI::App& app, int& exit_code) {
       "  -      glTF JSON on standard output\n"
       "Scenes and PNGs use the three-quarter view at 800 x 600; `orchidc render` chooses.\n"
       "Outputs are written whole or not at all.\n\n"
-      "Example:\n  orchidc build samples/cutout-flower.json -o out/flower.glb -o out/flower.png");
-  cmd->add_option("DOC", args->document, kDocument)->required();
-  cmd->add_option("-o,--output", args->outputs, "an output file; repeat for several formats")->required();
-  add_ops_option(cmd, args->ops);
+      "Example:\n  orchidc build samples/cutout-flower.json -o out/flower.glb -o out/flower.png",
+      *args, "an output file; repeat for several formats");
   cmd->callback([args, &exit_code] { exit_code = run_build(*args); });
 }
 
@@ -74,7 +83,7 @@ void add_render(CLI::App& app, int& exit_code) {
 
 void add_analyze(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<AnalyzeArgs>();
-  CLI::App* cmd = app.add_subcommand(
+  CLI::App* cmd = add_document_command(app,
       "analyze",
       "The fold analysis of every cutout in DOC (sculpture paper, sections 5 and 6.2): triangles\n"
       "classed terminal, sleeve or junction on the boundary-only triangulation, small branches\n"
@@ -82,10 +91,8 @@ void add_analyze(CLI::App& app, int& exit_code) {
       "  .json  format \"orchid-analysis/1\", document units, canvas coordinates\n"
       "  .svg   a picture: triangles coloured by class (pruned ones faded), axes numbered,\n"
       "         foldable areas outlined\n\n"
-      "Example:\n  orchidc analyze samples/cutouts/mitten.json -o mitten.svg -o mitten.json");
-  cmd->add_option("DOC", args->document, kDocument)->required();
-  cmd->add_option("-o,--output", args->outputs, "an output file; repeat for both")->required();
-  add_ops_option(cmd, args->ops);
+      "Example:\n  orchidc analyze samples/cutouts/mitten.json -o mitten.svg -o mitten.json",
+      *args, "an output file; repeat for both");
   cmd->callback([args, &exit_code] { exit_code = run_analyze(*args); });
 }
 
