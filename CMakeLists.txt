@@ -47,7 +47,8 @@ add_library(orchid STATIC
   src/geometry/ring_order.cpp
   src/document/source.cpp
   src/document/json_tree.cpp
-  src/document/document.cpp
+  src/document/units.cpp
+  src/document/component.cpp
   src/document/read_document.cpp
   src/document/schema.cpp
   ${ORCHID_GENERATED}/schema_text.inc

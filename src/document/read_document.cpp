@@ -416,13 +416,12 @@ std::optional<Operation> Reader::operation(const JsonValue& v, std::size_t index
     error(m.key_offset, "unknown operation \"" + m.key + "\" " + expected);
     return std::nullopt;
   }
-  op.kind = m.key == "fold" ? Operation::Kind::Fold : Operation::Kind::Crease;
+  const bool is_fold = m.key == "fold";
   const JsonValue& body = m.value;
   if (!expect(body, JsonValue::Type::Object, "\"" + m.key + "\"")) return std::nullopt;
   Keys keys(*this, body, "a " + m.key,
-            op.kind == Operation::Kind::Fold
-                ? std::vector<std::string>{"component", "at", "angle", "drag", "arc", "rigidity", "law"}
-                : std::vector<std::string>{"component", "line", "side", "angle"});
+            is_fold ? std::vector<std::string>{"component", "at", "angle", "drag", "arc", "rigidity", "law"}
+                    : std::vector<std::string>{"component", "line", "side", "angle"});
   if (const JsonValue* c = keys.take("component")) {
     if (expect(*c, JsonValue::Type::String, "\"component\"")) op.component = c->string, op.component_offset = c->offset;
   } else {
@@ -436,53 +435,59 @@ std::optional<Operation> Reader::operation(const JsonValue& v, std::size_t index
         else error(x->offset, std::string("\"") + key + "\" must be from 0 to 1");
       }
   };
+  std::optional<double> angle;
   if (const JsonValue* a = keys.take("angle")) {
-    op.angle_offset = a->offset;
     if (auto deg = number(*a, "\"angle\"")) {
-      if (std::fabs(*deg) <= 360) op.angle = *deg;
+      if (std::fabs(*deg) <= 360) angle = *deg;
       else error(a->offset, "\"angle\" must be between -360 and 360 degrees");
     }
   }
-  if (op.kind == Operation::Kind::Fold) {
+  if (is_fold) {
+    FoldOp fold;
+    fold.angle = angle;
     if (const JsonValue* at = keys.take("at")) {
-      op.at_offset = at->offset;
-      if (auto p = point(*at, "\"at\"")) op.at = *p;
+      fold.at_offset = at->offset;
+      if (auto p = point(*at, "\"at\"")) fold.at = *p;
     } else {
       error(body.offset, "a fold needs \"at\", the point to pick the foldable area by");
     }
     if (const JsonValue* d = keys.take("drag")) {
-      op.drag_offset = d->offset;
-      if (auto p = point(*d, "\"drag\"")) op.drag = *p;
+      fold.drag_offset = d->offset;
+      if (auto p = point(*d, "\"drag\"")) fold.drag = *p;
     }
-    if (op.angle.has_value() == op.drag.has_value() && problems_.size() == before)
+    if (fold.angle.has_value() == fold.drag.has_value() && problems_.size() == before)
       error(body.offset, "a fold needs either \"angle\" or \"drag\" (not both)");
-    fraction("arc", op.arc);
-    fraction("rigidity", op.rigidity);
+    fraction("arc", fold.arc);
+    fraction("rigidity", fold.rigidity);
     if (const JsonValue* law = keys.take("law")) {
       if (expect(*law, JsonValue::Type::String, "\"law\"")) {
-        if (law->string == "linear") op.law = FoldLaw::Linear;
-        else if (law->string == "isometric") op.law = FoldLaw::Isometric;
+        if (law->string == "linear") fold.law = FoldLaw::Linear;
+        else if (law->string == "isometric") fold.law = FoldLaw::Isometric;
         else error(law->offset, "\"law\" must be \"linear\" or \"isometric\", not \"" + law->string + "\"");
       }
     }
+    op.action = std::move(fold);
   } else {
+    CreaseOp crease;
     if (const JsonValue* line = keys.take("line")) {
-      op.line_offset = line->offset;
+      crease.line_offset = line->offset;
       if (auto s = stroke(*line, "line")) {
-        op.line = s->points;
-        if (op.line.size() > 2) error(line->offset, "a curved crease (a \"line\" of more than 2 points) is not supported by this version of orchidc yet");
-        else if (op.line.size() < 2 || op.line[0] == op.line[1]) error(line->offset, "a crease \"line\" needs 2 distinct points");
+        crease.line = s->points;
+        if (crease.line.size() > 2) error(line->offset, "a curved crease (a \"line\" of more than 2 points) is not supported by this version of orchidc yet");
+        else if (crease.line.size() < 2 || crease.line[0] == crease.line[1]) error(line->offset, "a crease \"line\" needs 2 distinct points");
       }
     } else {
       error(body.offset, "a crease needs a \"line\"");
     }
     if (const JsonValue* side = keys.take("side")) {
-      op.side_offset = side->offset;
-      if (auto p = point(*side, "\"side\"")) op.side = *p;
+      crease.side_offset = side->offset;
+      if (auto p = point(*side, "\"side\"")) crease.side = *p;
     } else {
       error(body.offset, "a crease needs a \"side\", a point on the part to lift");
     }
-    if (!op.angle && problems_.size() == before) error(body.offset, "a crease needs an \"angle\"");
+    if (!angle && problems_.size() == before) error(body.offset, "a crease needs an \"angle\"");
+    crease.angle = angle.value_or(0);
+    op.action = std::move(crease);
   }
   keys.finish();
   component_.clear();
@@ -505,15 +510,15 @@ std::optional<Operation> Reader::pose(const JsonMember& m, std::size_t index) {
   Operation op;
   op.source = shared_;
   op.offset = m.key_offset;
-  op.kind = m.key == "rotate" ? Operation::Kind::Rotate : m.key == "mirror" ? Operation::Kind::Mirror : Operation::Kind::Arrange;
+  const bool is_rotate = m.key == "rotate", is_mirror = m.key == "mirror", is_arrange = !is_rotate && !is_mirror;
   const JsonValue& body = m.value;
   if (!expect(body, JsonValue::Type::Object, "\"" + m.key + "\"")) return std::nullopt;
   const std::vector<std::string> allowed =
-      op.kind == Operation::Kind::Rotate   ? std::vector<std::string>{"component", "yaw", "pitch", "trackball"}
-      : op.kind == Operation::Kind::Mirror ? std::vector<std::string>{"component", "as"}
-                                           : std::vector<std::string>{"sepal", "petal", "sepals", "petals"};
-  Keys keys(*this, body, (op.kind == Operation::Kind::Arrange ? "an " : "a ") + m.key, allowed);
-  const char* subject = op.kind == Operation::Kind::Arrange ? "sepal" : "component";
+      is_rotate   ? std::vector<std::string>{"component", "yaw", "pitch", "trackball"}
+      : is_mirror ? std::vector<std::string>{"component", "as"}
+                  : std::vector<std::string>{"sepal", "petal", "sepals", "petals"};
+  Keys keys(*this, body, (is_arrange ? "an " : "a ") + m.key, allowed);
+  const char* subject = is_arrange ? "sepal" : "component";
   if (const JsonValue* c = keys.take(subject)) {
     if (auto id = component_id(*c, std::string("\"") + subject + "\"")) op.component = *id, op.component_offset = c->offset;
   } else {
@@ -529,10 +534,10 @@ std::optional<Operation> Reader::pose(const JsonMember& m, std::size_t index) {
     }
     return true;
   };
-  if (op.kind == Operation::Kind::Rotate) {
-    const bool yaw = degrees("yaw", op.yaw, -360, 360), pitch = degrees("pitch", op.pitch, -360, 360);
+  if (is_rotate) {
+    RotateOp rotate;
+    const bool yaw = degrees("yaw", rotate.yaw, -360, 360), pitch = degrees("pitch", rotate.pitch, -360, 360);
     if (const JsonValue* t = keys.take("trackball")) {
-      op.trackball_offset = t->offset;
       if (yaw || pitch) error(t->offset, "a rotate is either \"yaw\" and \"pitch\" or a \"trackball\", not both");
       if (expect(*t, JsonValue::Type::Object, "\"trackball\"")) {
         Keys tk(*this, *t, "a trackball", {"from", "to"});
@@ -543,26 +548,31 @@ std::optional<Operation> Reader::pose(const JsonMember& m, std::size_t index) {
           else error(t->offset, std::string("a trackball needs \"") + names[i] + "\", a point on the canvas");
         }
         tk.finish();
-        if (ends[0] && ends[1]) op.trackball = std::array<Vec2, 2>{*ends[0], *ends[1]};
+        if (ends[0] && ends[1]) rotate.trackball = std::array<Vec2, 2>{*ends[0], *ends[1]};
       }
     } else if (!yaw && !pitch) {
       error(body.offset, "a rotate needs \"yaw\", \"pitch\" (degrees) or a \"trackball\" drag");
     }
-  } else if (op.kind == Operation::Kind::Mirror) {
+    op.action = std::move(rotate);
+  } else if (is_mirror) {
+    MirrorOp mirror;
     if (const JsonValue* as = keys.take("as")) {
-      op.as_offset = as->offset;
-      if (auto id = component_id(*as, "\"as\"")) op.as = *id;
+      mirror.as_offset = as->offset;
+      if (auto id = component_id(*as, "\"as\"")) mirror.as = *id;
     } else {
       error(body.offset, "a mirror needs \"as\", the id of the mirrored copy");
     }
+    op.action = std::move(mirror);
   } else {
+    ArrangeOp arrange;
     if (const JsonValue* p = keys.take("petal")) {
-      if (auto id = component_id(*p, "\"petal\"")) op.petal = *id, op.petal_offset = p->offset;
+      if (auto id = component_id(*p, "\"petal\"")) arrange.petal = *id, arrange.petal_offset = p->offset;
     } else {
       error(body.offset, "an arrange needs the \"petal\" to place beside the sepals");
     }
-    degrees("sepals", op.sepal_angle, 0, 180);
-    degrees("petals", op.petal_angle, 0, 180);
+    degrees("sepals", arrange.sepal_angle, 0, 180);
+    degrees("petals", arrange.petal_angle, 0, 180);
+    op.action = std::move(arrange);
   }
   keys.finish();
   component_.clear();
@@ -696,12 +706,6 @@ std::optional<Document> read_document_file(const std::string& path, Problems& pr
   auto source = load_source(path, limits.max_file_bytes, problems);
   if (!source) return std::nullopt;
   return read_document(*source, problems, limits);
-}
-
-bool is_component_id(const std::string& s) {
-  return !s.empty() && s.size() <= 64 && std::all_of(s.begin(), s.end(), [](char c) {
-    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-  });
 }
 
 }  // namespace orchid

@@ -140,13 +140,13 @@ std::vector<char> vertices_in(const FlatMesh& flat, const Neighbours& next, cons
 
 // A crease (section 9, the user study's first request): the straight line must cut the
 // outline in two; the piece holding `side` is a new foldable area about a crease axis.
-bool plan_crease(const Operation& op, Part& part, Problems& problems, int& area_index) {
+bool plan_crease(const Operation& op, const CreaseOp& crease, Part& part, Problems& problems, int& area_index) {
   const std::vector<Vec2>& ring = part.analysis.mesh.vertices;
   const std::size_t n = ring.size();
   Box2 box;
   for (Vec2 p : ring) box.add(p);
   const double eps = 1e-7 * length(box.size());
-  const Vec2 a = op.line[0], b = op.line[1];
+  const Vec2 a = crease.line[0], b = crease.line[1];
   struct Hit { std::size_t edge; double t; Vec2 p; };
   std::vector<Hit> hits;
   for (std::size_t i = 0; i < n; ++i) {
@@ -166,14 +166,14 @@ bool plan_crease(const Operation& op, Part& part, Problems& problems, int& area_
   };
   const std::string how = "; draw it from outside the part, across it, to outside again";
   if (hits.size() != 2)
-    return refuse(op.line_offset, "the crease does not cut the outline in two (it crosses the outline " +
+    return refuse(crease.line_offset, "the crease does not cut the outline in two (it crosses the outline " +
                                       std::to_string(hits.size()) + " times" + how + ")");
   std::sort(hits.begin(), hits.end(), [](const Hit& x, const Hit& y) { return x.t < y.t; });
   if (distance(hits[0].p, hits[1].p) <= eps || !point_in_ring(ring, (hits[0].p + hits[1].p) * 0.5))
-    return refuse(op.line_offset, "the crease runs outside the part between the places it crosses the outline" + how);
-  if (!point_in_ring(ring, op.side)) return refuse(op.side_offset, "the \"side\" to lift is outside the outline");
-  if (std::fabs(cross(b - a, op.side - a)) <= 1e-9 * length(b - a) * length(b - a))
-    return refuse(op.side_offset, "the \"side\" to lift lies on the crease line");
+    return refuse(crease.line_offset, "the crease runs outside the part between the places it crosses the outline" + how);
+  if (!point_in_ring(ring, crease.side)) return refuse(crease.side_offset, "the \"side\" to lift is outside the outline");
+  if (std::fabs(cross(b - a, crease.side - a)) <= 1e-9 * length(b - a) * length(b - a))
+    return refuse(crease.side_offset, "the \"side\" to lift lies on the crease line");
   // The two pieces: from one hit round the ring to the other, closed by the crease.
   FoldAxis axis;
   axis.kind = FoldAxis::Kind::Crease;
@@ -192,7 +192,7 @@ bool plan_crease(const Operation& op, Part& part, Problems& problems, int& area_
     }
     area.polygon.push_back(h1.p);
     area.area = signed_area(area.polygon);
-    if (!(area.area > eps * length(box.size()))) return refuse(op.line_offset, "the crease cuts off no part of the outline" + how);
+    if (!(area.area > eps * length(box.size()))) return refuse(crease.line_offset, "the crease cuts off no part of the outline" + how);
     pieces.push_back(std::move(area));
   }
   part.analysis.axes.push_back(axis);
@@ -200,7 +200,7 @@ bool plan_crease(const Operation& op, Part& part, Problems& problems, int& area_
   for (FoldableArea& piece : pieces) {
     piece.axis = axis_index;
     part.analysis.areas.push_back(std::move(piece));
-    if (point_in_ring(part.analysis.areas.back().polygon, op.side)) area_index = static_cast<int>(part.analysis.areas.size() - 1);
+    if (point_in_ring(part.analysis.areas.back().polygon, crease.side)) area_index = static_cast<int>(part.analysis.areas.size() - 1);
   }
   return area_index >= 0;
 }
@@ -230,21 +230,22 @@ bool apply_operations(const std::vector<std::pair<std::size_t, const Operation*>
   bool ok = true;
   for (const auto& [index, op] : ops) {
     PlannedFold f{index, op, {}, {}, -1, 0};
-    if (op->kind == Operation::Kind::Fold) {
-      if (!point_in_ring(ring, op->at)) {
+    const FoldOp* fold = std::get_if<FoldOp>(&op->action);
+    if (fold) {
+      if (!point_in_ring(ring, fold->at)) {
         char where[96];
-        std::snprintf(where, sizeof where, "(%.6g, %.6g)", op->at.x, op->at.y);
-        op->problem(problems, op->at_offset, std::string("\"at\" ") + where + " is outside the outline of '" + part.id + "'");
+        std::snprintf(where, sizeof where, "(%.6g, %.6g)", fold->at.x, fold->at.y);
+        op->problem(problems, fold->at_offset, std::string("\"at\" ") + where + " is outside the outline of '" + part.id + "'");
         ok = false;
         continue;
       }
-      f.area = pick_area(part.analysis, op->at);
+      f.area = pick_area(part.analysis, fold->at);
       if (f.area < 0) {
-        op->problem(problems, op->at_offset, "no foldable area holds \"at\" (it is on an axis)");
+        op->problem(problems, fold->at_offset, "no foldable area holds \"at\" (it is on an axis)");
         ok = false;
         continue;
       }
-    } else if (!plan_crease(*op, part, problems, f.area)) {
+    } else if (!plan_crease(*op, std::get<CreaseOp>(op->action), part, problems, f.area)) {
       ok = false;
       continue;
     }
@@ -264,20 +265,21 @@ bool apply_operations(const std::vector<std::pair<std::size_t, const Operation*>
     }
     if (farthest < 0) f.spec.normal = f.spec.normal * -1;
     f.spec.plane_z = plane_z;
-    f.spec.law = op->law;
+    f.spec.law = fold ? fold->law : FoldLaw::Linear;
     // A crease is a hinge: the paper turns about it as a whole (rigidity 1).
-    f.spec.arc = op->kind == Operation::Kind::Fold ? op->arc : 0.5;
-    f.spec.rigidity = op->kind == Operation::Kind::Fold ? op->rigidity : 1.0;
+    f.spec.arc = fold ? fold->arc : 0.5;
+    f.spec.rigidity = fold ? fold->rigidity : 1.0;
     f.moving = vertices_in(part.flat, next, area, axis.from, axis.to);
-    if (op->angle) {
-      f.spec.angle = *op->angle * M_PI / 180;
+    const std::optional<double> angle = fold ? fold->angle : std::get<CreaseOp>(op->action).angle;
+    if (angle) {
+      f.spec.angle = *angle * M_PI / 180;
     } else {
       double dmax = 0;
       for (std::size_t i = 0; i < f.moving.size(); ++i)
         if (f.moving[i]) dmax = std::max(dmax, std::fabs(dot(part.flat.vertices[i] - f.spec.origin, f.spec.normal)));
-      f.spec.angle = angle_from_drag(f.spec, op->at, *op->drag, dmax);
+      f.spec.angle = angle_from_drag(f.spec, fold->at, *fold->drag, dmax);
       if (f.spec.angle < 0) {
-        op->problem(problems, op->drag_offset, "a drag away from the fold axis cannot fold the area: drag toward it");
+        op->problem(problems, fold->drag_offset, "a drag away from the fold axis cannot fold the area: drag toward it");
         ok = false;
         continue;
       }
@@ -313,7 +315,7 @@ bool apply_operations(const std::vector<std::pair<std::size_t, const Operation*>
       }
     FoldRecord record;
     record.operation = f.op_index;
-    record.crease = f.op->kind == Operation::Kind::Crease;
+    record.crease = std::holds_alternative<CreaseOp>(f.op->action);
     record.area = f.area;
     record.angle_degrees = f.spec.angle * 180 / M_PI;
     for (FoldLaw law : {FoldLaw::Linear, FoldLaw::Isometric}) {
@@ -548,23 +550,23 @@ std::optional<PartNames> check_names(const Document& doc, const std::vector<cons
         refuse(*op, op->component_offset,
                "'" + op->component + "' was copied by an earlier mirror or arrange: list its folds and creases "
                "before that, so the copies have them too");
-    } else if (op->kind == Operation::Kind::Mirror) {
+    } else if (const auto* mirror = std::get_if<MirrorOp>(&op->action)) {
       const Origin source = *subject;
-      make(*op, op->as, op->as_offset, source, "");
-    } else if (op->kind == Operation::Kind::Arrange) {
+      make(*op, mirror->as, mirror->as_offset, source, "");
+    } else if (const auto* arrange = std::get_if<ArrangeOp>(&op->action)) {
       const Origin sepal = *subject;
-      Origin* petal = known(*op, op->petal, op->petal_offset);
+      Origin* petal = known(*op, arrange->petal, arrange->petal_offset);
       if (!petal) continue;
-      if (op->petal == op->component) {
-        refuse(*op, op->petal_offset, "an arrange places a sepal and a petal: name two different parts");
+      if (arrange->petal == op->component) {
+        refuse(*op, arrange->petal_offset, "an arrange places a sepal and a petal: name two different parts");
         continue;
       }
       const Origin petal_origin = *petal;
       const std::string why = "an arrange names its copies '" + op->component + "-left', '" + op->component +
-                              "-right' and '" + op->petal + "-mirror', but ";
+                              "-right' and '" + arrange->petal + "-mirror', but ";
       make(*op, op->component + "-left", op->component_offset, sepal, why);
       make(*op, op->component + "-right", op->component_offset, sepal, why);
-      make(*op, op->petal + "-mirror", op->petal_offset, petal_origin, why);
+      make(*op, arrange->petal + "-mirror", arrange->petal_offset, petal_origin, why);
     }
   }
   if (!ok) return std::nullopt;
@@ -639,41 +641,42 @@ bool apply_poses(const std::vector<const Operation*>& all, const PartNames& name
   for (const Operation* op : all) {
     if (op->shapes()) continue;
     const std::size_t i = index.at(op->component);
-    if (op->kind == Operation::Kind::Rotate) {
+    if (const auto* rotate = std::get_if<RotateOp>(&op->action)) {
       Part& part = flower.parts[i];
-      if (op->trackball) {
+      if (rotate->trackball) {
         double reach = 0;
         for (const Vec3& p : part.mesh.positions) reach = std::max(reach, length(p - pivot));
-        const auto& [from, to] = *op->trackball;
+        const auto& [from, to] = *rotate->trackball;
         rotate_part(part, pivot, trackball_rotation(from - flower.head, to - flower.head, reach));
-      } else if (auto r = yaw_pitch_rotation(part.across, op->yaw, op->pitch)) {
+      } else if (auto r = yaw_pitch_rotation(part.across, rotate->yaw, rotate->pitch)) {
         rotate_part(part, pivot, *r);
       } else {
         ok = centred(*op, part, "tip it in: use a \"trackball\"");
       }
-    } else if (op->kind == Operation::Kind::Mirror) {
-      add_copy(mirrored_part(flower.parts[i], flower.head), op->as);
+    } else if (const auto* mirror = std::get_if<MirrorOp>(&op->action)) {
+      add_copy(mirrored_part(flower.parts[i], flower.head), mirror->as);
     } else {
+      const ArrangeOp& arrange = std::get<ArrangeOp>(op->action);
       // The dorsal sepal points up and the lateral sepals stand their angle from it on
       // either side, the right one the mirror of the left; the petal turns to its angle
       // on the side it was drawn, and its mirror takes the other.
-      Part& petal_part = flower.parts[index.at(op->petal)];
+      Part& petal_part = flower.parts[index.at(arrange.petal)];
       const double side = petal_part.heading.x > 0 ? -1 : 1;
       if (!yaw_to(flower.parts[i], 0)) {
         ok = centred(*op, flower.parts[i], "point up as the dorsal sepal");
         continue;
       }
-      if (!yaw_to(petal_part, side * op->petal_angle)) {
+      if (!yaw_to(petal_part, side * arrange.petal_angle)) {
         ok = centred(*op, petal_part, "stand at the petals' angle");
         continue;
       }
       Part lateral = flower.parts[i];
-      yaw_to(lateral, op->sepal_angle);
+      yaw_to(lateral, arrange.sepal_angle);
       Part right = mirrored_part(lateral, flower.head);
-      Part petal_mirror = mirrored_part(flower.parts[index.at(op->petal)], flower.head);
+      Part petal_mirror = mirrored_part(flower.parts[index.at(arrange.petal)], flower.head);
       add_copy(std::move(lateral), op->component + "-left");
       add_copy(std::move(right), op->component + "-right");
-      add_copy(std::move(petal_mirror), op->petal + "-mirror");
+      add_copy(std::move(petal_mirror), arrange.petal + "-mirror");
     }
   }
   return ok;

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "document/document.h"
+#include "document/fold_law.h"
 #include "geometry/vec.h"
 
 namespace orchid {

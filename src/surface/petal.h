@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "document/document.h"
+#include "document/modifier.h"
 #include "geometry/mesh.h"
 #include "surface/bspline.h"
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <variant>
 
 namespace orchid {
 namespace {
@@ -156,16 +157,23 @@ TEST(ReadDocument, ReadsPosesWithTheirDefaults) {
   ASSERT_TRUE(doc) << format_problem(problems.list().at(0));
   const auto& ops = doc->operations;
   ASSERT_EQ(ops.size(), 4u);
-  EXPECT_EQ(ops[0].kind, Operation::Kind::Rotate);
-  EXPECT_EQ(ops[0].yaw, 10);
-  EXPECT_EQ(ops[0].pitch, 0);
-  ASSERT_TRUE(ops[1].trackball.has_value());
-  EXPECT_EQ((*ops[1].trackball)[1], (Vec2{3, 4}));
-  EXPECT_EQ(ops[2].as, "q");
+  const auto* yaw = std::get_if<RotateOp>(&ops[0].action);
+  ASSERT_NE(yaw, nullptr);
+  EXPECT_EQ(yaw->yaw, 10);
+  EXPECT_EQ(yaw->pitch, 0);
+  const auto* trackball = std::get_if<RotateOp>(&ops[1].action);
+  ASSERT_NE(trackball, nullptr);
+  ASSERT_TRUE(trackball->trackball.has_value());
+  EXPECT_EQ((*trackball->trackball)[1], (Vec2{3, 4}));
+  const auto* mirror = std::get_if<MirrorOp>(&ops[2].action);
+  ASSERT_NE(mirror, nullptr);
+  EXPECT_EQ(mirror->as, "q");
   EXPECT_EQ(ops[3].component, "s");
-  EXPECT_EQ(ops[3].petal, "p");
-  EXPECT_EQ(ops[3].sepal_angle, 125);
-  EXPECT_EQ(ops[3].petal_angle, 70);
+  const auto* arrange = std::get_if<ArrangeOp>(&ops[3].action);
+  ASSERT_NE(arrange, nullptr);
+  EXPECT_EQ(arrange->petal, "p");
+  EXPECT_EQ(arrange->sepal_angle, 125);
+  EXPECT_EQ(arrange->petal_angle, 70);
   EXPECT_EQ(doc->components[0].kind, ComponentKind::Column);
 }
 

@@ -1,25 +1,14 @@
-#include "document/document.h"
+// Components: their ids, the names of their kinds and the layers the kinds default to.
+#include "document/component.h"
+
+#include <algorithm>
 
 namespace orchid {
 
-double metres_per_unit(Units units) {
-  switch (units) {
-    case Units::Millimetres: return 0.001;
-    case Units::Centimetres: return 0.01;
-    case Units::Metres: return 1.0;
-    case Units::Pixels: return 0.0254 / 96.0;
-  }
-  return 0.001;
-}
-
-const char* units_name(Units units) {
-  switch (units) {
-    case Units::Millimetres: return "mm";
-    case Units::Centimetres: return "cm";
-    case Units::Metres: return "m";
-    case Units::Pixels: return "px";
-  }
-  return "mm";
+bool is_component_id(const std::string& s) {
+  return !s.empty() && s.size() <= 64 && std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
 }
 
 const char* kind_name(ComponentKind kind) {
