@@ -40,7 +40,8 @@ add_custom_command(
   COMMENT "Embedding the JSON Schema")
 orchid_stage(document SOURCES
   document/json_tree.cpp
-  document/document.cpp
+  document/units.cpp
+  document/component.cpp
   document/read_document.cpp
   document/schema.cpp
   ${ORCHID_GENERATED}/schema_text.inc
