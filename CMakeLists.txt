@@ -47,8 +47,13 @@ add_library(orchid STATIC
   src/geometry/ring_order.cpp
   src/document/source.cpp
   src/document/json_tree.cpp
+  src/document/load_source.cpp
   src/document/units.cpp
+  src/document/color.cpp
   src/document/component.cpp
+  src/document/field_reader.cpp
+  src/document/read_component.cpp
+  src/document/read_operation.cpp
   src/document/read_document.cpp
   src/document/schema.cpp
   ${ORCHID_GENERATED}/schema_text.inc

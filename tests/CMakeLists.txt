@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(orchid_test_support STATIC support/shapes.cpp support/mesh_checks.cpp)
+add_library(orchid_test_support STATIC support/shapes.cpp support/mesh_checks.cpp support/json_text.cpp)
 target_include_directories(orchid_test_support PUBLIC support)
 target_link_libraries(orchid_test_support PUBLIC orchid GTest::gtest)
 
@@ -10,6 +10,11 @@ add_executable(orchid_tests
   geometry/polyline_test.cpp
   geometry/ring_crossing_test.cpp
   document/json_tree_test.cpp
+  document/load_source_test.cpp
+  document/color_test.cpp
+  document/field_reader_test.cpp
+  document/read_component_test.cpp
+  document/read_operation_test.cpp
   document/read_document_test.cpp
   preprocess/outline_test.cpp
   cutout/triangulate_test.cpp

@@ -26,8 +26,8 @@ struct FoldOp {
   std::optional<double> angle;  // degrees, positive toward the viewer
   std::optional<Vec2> drag;     // instead of angle: a drag of `at` across the axis (section 7.2)
   std::size_t drag_offset = 0;
-  double arc = 0.5;             // 0.5 gives Eq. 1; lower folds later, higher rounder (section 6.5)
-  double rigidity = 0;          // 0 gives Eq. 1; 1 turns every vertex by the angle (cardboard)
+  double arc = 0.5;     // 0.5 gives Eq. 1; lower folds later, higher rounder (section 6.5)
+  double rigidity = 0;  // 0 gives Eq. 1; 1 turns every vertex by the angle (cardboard)
   FoldLaw law = FoldLaw::Linear;
 };
 

@@ -2,24 +2,16 @@
 // every problem placed at its file, line and column.
 #pragma once
 
-#include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "document/document.h"
+#include "document/load_source.h"
+#include "document/read_limits.h"
 #include "document/source.h"
 
 namespace orchid {
-
-struct ReadLimits {
-  std::size_t max_file_bytes = 64u << 20;
-  std::size_t max_components = 256;
-  std::size_t max_stroke_points = 2'000'000;
-};
-
-// Loads a whole file. A missing or unreadable file is a CannotOpen problem, a read that
-// fails part way an Io problem, a file over `max_bytes` a BadInput problem.
-std::optional<SourceFile> load_source(const std::string& path, std::size_t max_bytes, Problems& problems);
 
 // Parses and validates an "orchid/1" document. Collects every problem it can find
 // (not just the first) and returns nullopt if there was any.
@@ -30,6 +22,7 @@ std::optional<Document> read_document_file(const std::string& path, Problems& pr
 
 // An operations file, {"format": "orchid-ops/1", "operations": [...]} (the --ops of the
 // commands). Its operations run after the document's, in the order given.
-std::optional<std::vector<Operation>> read_ops_file(const std::string& path, Problems& problems, ReadLimits limits = {});
+std::optional<std::vector<Operation>> read_ops_file(const std::string& path, Problems& problems,
+                                                    ReadLimits limits = {});
 
 }  // namespace orchid

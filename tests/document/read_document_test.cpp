@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <variant>
 
 namespace orchid {
@@ -146,84 +148,48 @@ TEST(ReadDocument, SaysWhatIsNotSupportedYet) {
   EXPECT_NE(p.message.find("not supported"), std::string::npos);
 }
 
-TEST(ReadDocument, ReadsPosesWithTheirDefaults) {
-  Problems problems;
-  auto doc = read(R"({"format": "orchid/1", "components": [
-      {"id": "c", "kind": "column", "outline": [[0,0],[1,0],[0,1]]},
-      {"id": "s", "kind": "sepal", "outline": [[0,0],[1,0],[0,1]]}, {"id": "p", "kind": "petal", "outline": [[0,0],[1,0],[0,1]]}],
-    "operations": [{"rotate": {"component": "c", "yaw": 10}}, {"rotate": {"component": "s", "trackball": {"from": [1, 2], "to": [3, 4]}}},
-                   {"mirror": {"component": "p", "as": "q"}}, {"arrange": {"sepal": "s", "petal": "p", "petals": 70}}]})",
-                  problems);
-  ASSERT_TRUE(doc) << format_problem(problems.list().at(0));
-  const auto& ops = doc->operations;
-  ASSERT_EQ(ops.size(), 4u);
-  const auto* yaw = std::get_if<RotateOp>(&ops[0].action);
-  ASSERT_NE(yaw, nullptr);
-  EXPECT_EQ(yaw->yaw, 10);
-  EXPECT_EQ(yaw->pitch, 0);
-  const auto* trackball = std::get_if<RotateOp>(&ops[1].action);
-  ASSERT_NE(trackball, nullptr);
-  ASSERT_TRUE(trackball->trackball.has_value());
-  EXPECT_EQ((*trackball->trackball)[1], (Vec2{3, 4}));
-  const auto* mirror = std::get_if<MirrorOp>(&ops[2].action);
-  ASSERT_NE(mirror, nullptr);
-  EXPECT_EQ(mirror->as, "q");
-  EXPECT_EQ(ops[3].component, "s");
-  const auto* arrange = std::get_if<ArrangeOp>(&ops[3].action);
-  ASSERT_NE(arrange, nullptr);
-  EXPECT_EQ(arrange->petal, "p");
-  EXPECT_EQ(arrange->sepal_angle, 125);
-  EXPECT_EQ(arrange->petal_angle, 70);
-  EXPECT_EQ(doc->components[0].kind, ComponentKind::Column);
-}
-
-TEST(ReadDocument, ReadsALabellumProfileWithItsRipple) {
-  Problems problems;
-  auto doc = read(R"({"format": "orchid/1", "components": [{"id": "lip", "kind": "labellum",
-    "ripple": {"height": 1.2, "count": 10}, "profile": [[-8, -3], [-3, -19], [0, -20], [3, -19], [8, -3]]}]})",
-                  problems);
-  ASSERT_TRUE(doc);
-  EXPECT_EQ(doc->components[0].surface, SurfaceKind::Profile);
-  EXPECT_EQ(doc->components[0].ripple_count, 10);
-  EXPECT_NE(only_problem(R"({"format": "orchid/1", "components": [{"id": "p", "kind": "petal",
-    "profile": [[-8, -3], [0, -20], [8, -3]]}]})").message.find("labellum only"), std::string::npos);
-}
-
-TEST(ReadDocument, ReadsAThreeStrokeSepalWithItsModifiers) {
-  Problems problems;
-  auto doc = read(R"({"format": "orchid/1", "components": [{"id": "s", "kind": "sepal",
-    "axis": [[0, 4], [0, 40]], "left": [[0, 4], [-9, 20], [0, 40]], "right": [[0, 4], [9, 20], [0, 40]],
-    "modifiers": [{"across": 0.5, "curve": [[-1, 2], [0, 0], [1, 2]]}, {"along": [[0, 0], [0.7, 3], [1, 1]]}]}]})",
-                  problems);
-  ASSERT_TRUE(doc);
-  const Component& c = doc->components[0];
-  EXPECT_EQ(c.surface, SurfaceKind::ThreeStroke);
-  EXPECT_EQ(c.left.points.size(), 3u);
-  ASSERT_EQ(c.modifiers.size(), 2u);
-  EXPECT_EQ(c.modifiers[0].kind, Modifier::Kind::Across);
-  EXPECT_EQ(c.modifiers[1].kind, Modifier::Kind::Along);
-}
-
-TEST(ReadDocument, RefusesHalfAThreeStrokePartOrOneMixedWithAnOutline) {
-  EXPECT_NE(only_problem(R"({"format": "orchid/1", "components": [{"id": "s", "kind": "sepal",
-    "axis": [[0, 4], [0, 40]], "left": [[0, 4], [-9, 20], [0, 40]]}]})").message.find("needs \"right\""),
-            std::string::npos);
-  EXPECT_NE(only_problem(R"({"format": "orchid/1", "components": [{"id": "s", "kind": "cutout",
-    "axis": [[0, 4], [0, 40]], "left": [[0, 4], [-9, 20], [0, 40]], "right": [[0, 4], [9, 20], [0, 40]]}]})")
-                .message.find("make sepals and petals"),
-            std::string::npos);
-}
-
-TEST(LoadSource, TellsAMissingFileFromBadData) {
+TEST(ReadDocumentFile, TellsAMissingFileFromBadData) {
   Problems problems;
   EXPECT_FALSE(read_document_file("/nonexistent/doc.json", problems));
   EXPECT_EQ(problems.worst(), ProblemKind::CannotOpen);
 }
 
-TEST(LoadSource, RefusesAFileOverTheSizeLimit) {
+TEST(ReadDocument, ReadsTheDocumentsOperationsInOrder) {
   Problems problems;
-  EXPECT_FALSE(load_source("/proc/self/exe", 16, problems));
-  EXPECT_EQ(problems.worst(), ProblemKind::BadInput);
+  auto doc = read(R"({"format": "orchid/1", "components": [{"id": "c", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}],
+    "operations": [{"mirror": {"component": "c", "as": "d"}}, {"fold": {"component": "c", "at": [0.2, 0.2], "angle": 5}}]})",
+                  problems);
+  ASSERT_TRUE(doc);
+  ASSERT_EQ(doc->operations.size(), 2u);
+  EXPECT_TRUE(std::holds_alternative<MirrorOp>(doc->operations[0].action));
+  EXPECT_TRUE(std::holds_alternative<FoldOp>(doc->operations[1].action));
+  EXPECT_EQ(doc->operations[1].source, doc->source);
+}
+
+// `text` as an operations file, read back.
+std::optional<std::vector<Operation>> read_ops(const std::string& text, Problems& problems) {
+  const std::string path = testing::TempDir() + "read_document_test.ops.json";
+  std::ofstream(path, std::ios::binary) << text;
+  auto ops = read_ops_file(path, problems);
+  std::remove(path.c_str());
+  return ops;
+}
+
+TEST(ReadOpsFile, ReadsTheOperationsOfAnOrchidOpsFile) {
+  Problems problems;
+  const auto ops = read_ops(R"({"format": "orchid-ops/1", "operations": [{"rotate": {"component": "c", "pitch": 20}}]})", problems);
+  ASSERT_TRUE(ops) << format_problem(problems.list().at(0));
+  ASSERT_EQ(ops->size(), 1u);
+  EXPECT_EQ((*ops)[0].source->path(), testing::TempDir() + "read_document_test.ops.json");
+}
+
+TEST(ReadOpsFile, RefusesAnotherFormatOrAFileWithoutOperations) {
+  Problems problems;
+  EXPECT_FALSE(read_ops(R"({"format": "orchid/1", "operation": []})", problems));
+  ASSERT_EQ(problems.size(), 3u);
+  EXPECT_EQ(problems.list()[0].message, "unsupported format \"orchid/1\" (an operations file is \"orchid-ops/1\")");
+  EXPECT_EQ(problems.list()[1].message, "an operations file needs \"operations\"");
+  EXPECT_EQ(problems.list()[2].message, "unknown key \"operation\" in an operations file (did you mean \"operations\"?)");
 }
 
 }  // namespace

@@ -1,0 +1,16 @@
+// Loading an input file whole into memory, as a SourceFile that can place problems.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "document/source.h"
+
+namespace orchid {
+
+// Loads a whole file. A missing or unreadable file is a CannotOpen problem, a read that
+// fails part way an Io problem, a file over `max_bytes` a BadInput problem.
+std::optional<SourceFile> load_source(const std::string& path, std::size_t max_bytes, Problems& problems);
+
+}  // namespace orchid

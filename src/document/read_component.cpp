@@ -1,0 +1,236 @@
+// The component reader: each surface kind's strokes, then the fields every component
+// has. A component is one surface: an "outline", three strokes, or a "profile".
+#include "document/read_component.h"
+
+#include <cmath>
+#include <initializer_list>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace orchid {
+namespace {
+
+void read_id(FieldReader& r, ObjectKeys& keys, const JsonValue& v, Component& c) {
+  if (const JsonValue* id = keys.take("id")) {
+    if (auto valid = r.component_id(*id, "\"id\"")) {
+      c.id = *valid;
+      r.set_component(c.id);
+    }
+  } else {
+    r.error(v.offset, "a component needs an \"id\"");
+  }
+}
+
+// Whether the component has a kind it names rightly.
+bool read_kind(FieldReader& r, ObjectKeys& keys, const JsonValue& v, Component& c) {
+  const JsonValue* kind = keys.take("kind");
+  if (!kind) {
+    r.error(v.offset, "a component needs a \"kind\"");
+    return false;
+  }
+  if (!r.expect(*kind, JsonValue::Type::String, "\"kind\"")) return false;
+  const std::vector<std::pair<std::string, ComponentKind>> kinds = {{"sepal", ComponentKind::Sepal},
+                                                                    {"petal", ComponentKind::Petal},
+                                                                    {"labellum", ComponentKind::Labellum},
+                                                                    {"column", ComponentKind::Column},
+                                                                    {"cutout", ComponentKind::Cutout}};
+  for (const auto& [name, k] : kinds)
+    if (kind->string == name) {
+      c.kind = k;
+      return true;
+    }
+  r.error(kind->offset, "unknown kind \"" + kind->string +
+                            "\" (expected \"sepal\", \"petal\", \"labellum\", \"column\" or \"cutout\")");
+  return false;
+}
+
+// Three strokes (orchid paper 3.3): the axis from base to tip, and the left and right
+// edges drawn the same way. Whether the component has any of them.
+bool read_three_strokes(FieldReader& r, ObjectKeys& keys, const JsonValue& v, bool kind_ok, Component& c) {
+  const char* names[3] = {"axis", "left", "right"};
+  const JsonValue* three[3] = {keys.take(names[0]), keys.take(names[1]), keys.take(names[2])};
+  if (!three[0] && !three[1] && !three[2]) return false;
+  if (kind_ok && c.kind != ComponentKind::Sepal && c.kind != ComponentKind::Petal)
+    r.error(v.offset,
+            "\"axis\", \"left\" and \"right\" make sepals and petals, not a " + std::string(kind_name(c.kind)));
+  Stroke* strokes[3] = {&c.axis, &c.left, &c.right};
+  for (int i = 0; i < 3; ++i) {
+    if (!three[i]) {
+      r.error(v.offset, std::string("a three-stroke part needs \"") + names[i] + "\" too");
+      continue;
+    }
+    if (auto st = r.stroke(*three[i], names[i])) {
+      if (st->points.size() < 2) r.error(three[i]->offset, std::string("\"") + names[i] + "\" needs at least 2 points");
+      *strokes[i] = std::move(*st);
+    }
+  }
+  c.surface = SurfaceKind::ThreeStroke;
+  return true;
+}
+
+// One modifier stroke (orchid paper 3.3, Fig. 2 right): across the part at a fraction
+// along its axis, or along it.
+Modifier read_modifier(FieldReader& r, const JsonValue& mv) {
+  ObjectKeys mk(r, mv, "a modifier", {"across", "curve", "along"});
+  Modifier mod;
+  mod.offset = mv.offset;
+  const JsonValue *across = mk.take("across"), *curve = mk.take("curve"), *along = mk.take("along");
+  if (along && !across && !curve) {
+    mod.kind = Modifier::Kind::Along;
+    if (auto st = r.stroke(*along, "along")) mod.curve = st->points;
+  } else if (across && curve && !along) {
+    mod.kind = Modifier::Kind::Across;
+    if (auto f = r.number(*across, "\"across\"")) {
+      if (*f > 0 && *f < 1)
+        mod.at = *f;
+      else
+        r.error(across->offset, "\"across\" is a fraction along the axis, between 0 and 1");
+    }
+    if (auto st = r.stroke(*curve, "curve")) mod.curve = st->points;
+  } else {
+    r.error(mv.offset,
+            "a modifier is either {\"across\": t, \"curve\": [[x, dz], ...]} or {\"along\": [[t, dz], ...]}");
+  }
+  if (!mod.curve.empty() && mod.curve.size() < 2) r.error(mv.offset, "a modifier's curve needs at least 2 points");
+  mk.finish();
+  return mod;
+}
+
+void read_modifiers(FieldReader& r, const JsonValue* modifiers, Component& c) {
+  if (!modifiers) return;
+  if (c.surface != SurfaceKind::ThreeStroke) {
+    r.error(modifiers->offset, "\"modifiers\" warp three-stroke parts only");
+    return;
+  }
+  if (!r.expect(*modifiers, JsonValue::Type::Array, "\"modifiers\"")) return;
+  for (const JsonValue& mv : modifiers->items)
+    if (r.expect(mv, JsonValue::Type::Object, "a modifier")) c.modifiers.push_back(read_modifier(r, mv));
+}
+
+void read_ripple(FieldReader& r, const JsonValue& ripple, Component& c) {
+  if (!r.expect(ripple, JsonValue::Type::Object, "\"ripple\"")) return;
+  ObjectKeys rk(r, ripple, "a ripple", {"height", "count"});
+  if (const JsonValue* h = rk.take("height"))
+    if (auto x = r.number(*h, "\"height\"")) {
+      if (*x >= 0)
+        c.ripple_height = *x;
+      else
+        r.error(h->offset, "a ripple's \"height\" is not negative");
+    }
+  if (const JsonValue* n = rk.take("count"))
+    if (auto x = r.number(*n, "\"count\"")) {
+      if (std::floor(*x) == *x && *x >= 0 && *x <= 64)
+        c.ripple_count = static_cast<int>(*x);
+      else
+        r.error(n->offset, "a ripple's \"count\" is a whole number from 0 to 64");
+    }
+  rk.finish();
+}
+
+// A labellum from its profile (orchid paper 3.4), with an optional rippled lip. The
+// profile's value, or nullptr when the component has none.
+const JsonValue* read_profile(FieldReader& r, ObjectKeys& keys, bool kind_ok, Component& c) {
+  const JsonValue* profile = keys.take("profile");
+  const JsonValue* ripple = keys.take("ripple");
+  if (profile) {
+    if (kind_ok && c.kind != ComponentKind::Labellum) r.error(profile->offset, "a \"profile\" makes a labellum only");
+    if (auto st = r.stroke(*profile, "profile")) {
+      if (st->points.size() < 3) r.error(profile->offset, "a \"profile\" needs at least 3 points");
+      c.profile = std::move(*st);
+    }
+    c.surface = SurfaceKind::Profile;
+  }
+  if (ripple) {
+    if (!profile)
+      r.error(ripple->offset, "a \"ripple\" goes with a labellum's \"profile\"");
+    else
+      read_ripple(r, *ripple, c);
+  }
+  return profile;
+}
+
+// A paper cutout's (or a column's) outline, when the component has no other surface.
+void read_outline(FieldReader& r, ObjectKeys& keys, const JsonValue& v, bool kind_ok, Component& c) {
+  if (const JsonValue* outline = keys.take("outline")) {
+    if (c.surface != SurfaceKind::Cutout)
+      r.error(outline->offset, "a part is an \"outline\", a \"profile\" or three strokes: one of them");
+    else if (auto s = r.stroke(*outline, "outline"))
+      c.outline = std::move(*s);
+  } else if (kind_ok && c.surface == SurfaceKind::Cutout) {
+    r.error(v.offset,
+            "a component needs an \"outline\" (or, for sepals and petals, \"axis\", \"left\" and \"right\"; "
+            "for a labellum, a \"profile\")");
+  }
+}
+
+std::optional<Material> read_material(FieldReader& r, const JsonValue& v) {
+  if (!r.expect(v, JsonValue::Type::Object, "\"material\"")) return std::nullopt;
+  ObjectKeys keys(r, v, "a material", {"color", "pattern", "texture", "bump"});
+  Material m;
+  bool ok = true;
+  if (const JsonValue* c = keys.take("color")) {
+    auto parsed = r.color(*c);
+    ok = parsed.has_value();
+    if (parsed) m.color = *parsed, m.color_given = true;
+  }
+  for (const char* later : {"pattern", "texture", "bump"})
+    if (const JsonValue* x = keys.take(later)) r.not_yet(x, std::string("a material \"") + later + "\""), ok = false;
+  keys.finish();
+  return ok ? std::optional<Material>(m) : std::nullopt;
+}
+
+// What every component has, whatever its surface: detail, layer, snap and material.
+void read_common_fields(FieldReader& r, ObjectKeys& keys, Component& c) {
+  if (const JsonValue* detail = keys.take("detail")) {
+    c.detail_offset = detail->offset;
+    if (auto d = r.number(*detail, "\"detail\"")) {
+      if (*d > 0)
+        c.detail = *d;
+      else
+        r.error(detail->offset, "\"detail\" must be a positive spacing in document units");
+    }
+  }
+  c.layer = default_layer(c.kind);
+  if (const JsonValue* layer = keys.take("layer")) {
+    if (auto l = r.number(*layer, "\"layer\"")) {
+      if (std::floor(*l) == *l && *l >= 0 && *l <= 15)  // 1.0 is a whole number, as in JSON Schema
+        c.layer = static_cast<int>(*l);
+      else
+        r.error(layer->offset, "\"layer\" must be a whole number from 0 (back) to 15 (front)");
+    }
+  }
+  if (const JsonValue* snap = keys.take("snap")) {
+    if (r.expect(*snap, JsonValue::Type::Bool, "\"snap\"")) c.snap = snap->boolean;
+  }
+  if (const JsonValue* m = keys.take("material")) {
+    if (auto parsed = read_material(r, *m)) c.material = *parsed;
+  }
+}
+
+}  // namespace
+
+std::optional<Component> read_component(FieldReader& r, const JsonValue& v, std::size_t index) {
+  r.set_component("components[" + std::to_string(index) + "]");
+  if (!r.expect(v, JsonValue::Type::Object, "a component")) return std::nullopt;
+  ObjectKeys keys(r, v, "a component",
+                  {"id", "kind", "outline", "detail", "layer", "snap", "material", "axis", "left", "right", "modifiers",
+                   "profile", "ripple"});
+  const std::size_t before = r.problem_count();
+  Component c;
+  c.offset = v.offset;
+  read_id(r, keys, v, c);
+  const bool kind_ok = read_kind(r, keys, v, c);
+  const bool three_strokes = read_three_strokes(r, keys, v, kind_ok, c);
+  read_modifiers(r, keys.take("modifiers"), c);
+  if (const JsonValue* profile = read_profile(r, keys, kind_ok, c); profile && three_strokes)
+    r.error(profile->offset, "a part is a \"profile\" or three strokes, not both");
+  read_outline(r, keys, v, kind_ok, c);
+  read_common_fields(r, keys, c);
+  keys.finish();
+  const bool ok = r.problem_count() == before;
+  r.set_component("");
+  return ok ? std::optional<Component>(std::move(c)) : std::nullopt;
+}
+
+}  // namespace orchid

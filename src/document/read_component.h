@@ -1,0 +1,20 @@
+// Reading one component of an "orchid/1" document (DESIGN.md section 3): its id and
+// kind, the strokes of its surface (an outline, three strokes with modifiers, or a
+// labellum's profile) and its detail, layer, snap and material.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+
+#include "document/component.h"
+#include "document/field_reader.h"
+#include "document/json_tree.h"
+
+namespace orchid {
+
+// Reads `v`, the component at `index` of "components". Every problem is in the
+// component (by its id, or "components[INDEX]" until it has one); nullopt if there
+// was any.
+std::optional<Component> read_component(FieldReader& r, const JsonValue& v, std::size_t index);
+
+}  // namespace orchid

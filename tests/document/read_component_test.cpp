@@ -1,0 +1,132 @@
+#include "document/read_component.h"
+
+#include <gtest/gtest.h>
+
+#include "json_text.h"
+
+namespace orchid {
+namespace {
+
+using test::JsonText;
+
+std::optional<Component> read(JsonText& t) { return read_component(t.reader, t.root, 3); }
+
+// The one problem of reading `text` as components[3], formatted.
+std::string only_problem(const std::string& text) {
+  JsonText t(text);
+  EXPECT_FALSE(read(t));
+  return t.only_problem();
+}
+
+TEST(ReadComponent, ReadsEveryCommonFieldAndDefaultsTheRest) {
+  JsonText t(R"({"id": "a", "kind": "petal", "outline": [[0, 0], [3, 0], [3, 2]], "detail": 0.5,
+      "layer": 4, "snap": false, "material": {"color": "#ff8000"}})");
+  const auto a = read(t);
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->kind, ComponentKind::Petal);
+  EXPECT_EQ(a->surface, SurfaceKind::Cutout);
+  EXPECT_EQ(a->detail, 0.5);
+  EXPECT_EQ(a->layer, 4);
+  EXPECT_FALSE(a->snap);
+  EXPECT_TRUE(a->material.color_given);
+  JsonText plain(R"({"id": "b", "kind": "labellum", "outline": [[0, 0], [1, 0], [0, 1]]})");
+  const auto b = read(plain);
+  ASSERT_TRUE(b);
+  EXPECT_EQ(b->layer, default_layer(ComponentKind::Labellum));
+  EXPECT_TRUE(b->snap);
+  EXPECT_FALSE(b->detail);
+  EXPECT_FALSE(b->material.color_given);
+}
+
+TEST(ReadComponent, NamesItsProblemsByIndexUntilItHasAnId) {
+  EXPECT_EQ(only_problem(R"({"kind": "cutout", "outline": [[0, 0], [1, 0], [0, 1]]})"),
+            "test.json:1:1: error: component 'components[3]': a component needs an \"id\"");
+  EXPECT_EQ(only_problem(R"({"id": "m", "kind": "leaf", "outline": [[0, 0], [1, 0], [0, 1]]})"),
+            "test.json:1:21: error: component 'm': unknown kind \"leaf\" (expected \"sepal\", \"petal\", \"labellum\", "
+            "\"column\" or \"cutout\")");
+}
+
+TEST(ReadComponent, ReadsALabellumProfileWithItsRipple) {
+  JsonText t(R"({"id": "lip", "kind": "labellum",
+    "ripple": {"height": 1.2, "count": 10}, "profile": [[-8, -3], [-3, -19], [0, -20], [3, -19], [8, -3]]})");
+  const auto c = read(t);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->surface, SurfaceKind::Profile);
+  EXPECT_EQ(c->ripple_height, 1.2);
+  EXPECT_EQ(c->ripple_count, 10);
+  EXPECT_NE(
+      only_problem(R"({"id": "p", "kind": "petal", "profile": [[-8, -3], [0, -20], [8, -3]]})").find("labellum only"),
+      std::string::npos);
+}
+
+TEST(ReadComponent, RefusesARippleWithoutAProfileAndACountThatIsNotWhole) {
+  EXPECT_NE(
+      only_problem(R"({"id": "c", "kind": "cutout", "outline": [[0, 0], [1, 0], [0, 1]], "ripple": {"count": 2}})")
+          .find("a \"ripple\" goes with a labellum's \"profile\""),
+      std::string::npos);
+  EXPECT_NE(
+      only_problem(
+          R"({"id": "l", "kind": "labellum", "profile": [[-8, -3], [0, -20], [8, -3]], "ripple": {"count": 2.5}})")
+          .find("a whole number from 0 to 64"),
+      std::string::npos);
+}
+
+TEST(ReadComponent, ReadsAThreeStrokeSepalWithItsModifiers) {
+  JsonText t(R"({"id": "s", "kind": "sepal",
+    "axis": [[0, 4], [0, 40]], "left": [[0, 4], [-9, 20], [0, 40]], "right": [[0, 4], [9, 20], [0, 40]],
+    "modifiers": [{"across": 0.5, "curve": [[-1, 2], [0, 0], [1, 2]]}, {"along": [[0, 0], [0.7, 3], [1, 1]]}]})");
+  const auto c = read(t);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->surface, SurfaceKind::ThreeStroke);
+  EXPECT_EQ(c->left.points.size(), 3u);
+  ASSERT_EQ(c->modifiers.size(), 2u);
+  EXPECT_EQ(c->modifiers[0].kind, Modifier::Kind::Across);
+  EXPECT_EQ(c->modifiers[0].at, 0.5);
+  EXPECT_EQ(c->modifiers[1].kind, Modifier::Kind::Along);
+  EXPECT_EQ(c->modifiers[1].curve.size(), 3u);
+}
+
+TEST(ReadComponent, RefusesHalfAThreeStrokePartOrOneMixedWithAnOutline) {
+  EXPECT_NE(only_problem(R"({"id": "s", "kind": "sepal",
+    "axis": [[0, 4], [0, 40]], "left": [[0, 4], [-9, 20], [0, 40]]})")
+                .find("needs \"right\""),
+            std::string::npos);
+  EXPECT_NE(only_problem(R"({"id": "s", "kind": "cutout",
+    "axis": [[0, 4], [0, 40]], "left": [[0, 4], [-9, 20], [0, 40]], "right": [[0, 4], [9, 20], [0, 40]]})")
+                .find("make sepals and petals"),
+            std::string::npos);
+  EXPECT_NE(only_problem(R"({"id": "s", "kind": "sepal", "outline": [[0, 0], [1, 0], [0, 1]],
+    "axis": [[0, 4], [0, 40]], "left": [[0, 4], [-9, 20], [0, 40]], "right": [[0, 4], [9, 20], [0, 40]]})")
+                .find("one of them"),
+            std::string::npos);
+}
+
+TEST(ReadComponent, RefusesAProfileWithThreeStrokesAndModifiersOnAnOutline) {
+  JsonText both(R"({"id": "s", "kind": "sepal", "profile": [[-8, -3], [0, -20], [8, -3]],
+    "axis": [[0, 4], [0, 40]], "left": [[0, 4], [-9, 20], [0, 40]], "right": [[0, 4], [9, 20], [0, 40]]})");
+  EXPECT_FALSE(read(both));
+  ASSERT_EQ(both.problems.size(), 2u);  // a sepal's profile, then the two surfaces
+  EXPECT_EQ(format_problem(both.problems.list()[1]),
+            "test.json:1:41: error: component 's': a part is a \"profile\" or three strokes, not both");
+  EXPECT_NE(only_problem(R"({"id": "c", "kind": "cutout", "outline": [[0, 0], [1, 0], [0, 1]],
+    "modifiers": [{"along": [[0, 0], [1, 1]]}]})")
+                .find("warp three-stroke parts only"),
+            std::string::npos);
+}
+
+TEST(ReadComponent, RefusesAModifierThatIsNeitherAcrossNorAlong) {
+  EXPECT_NE(only_problem(R"({"id": "s", "kind": "sepal",
+    "axis": [[0, 4], [0, 40]], "left": [[0, 4], [-9, 20], [0, 40]], "right": [[0, 4], [9, 20], [0, 40]],
+    "modifiers": [{"across": 0.5, "along": [[0, 0], [1, 1]]}]})")
+                .find("a modifier is either"),
+            std::string::npos);
+}
+
+TEST(ReadComponent, SaysWhichMaterialFeaturesAreNotSupportedYet) {
+  EXPECT_NE(only_problem(R"({"id": "c", "kind": "column", "outline": [[0,0],[1,0],[0,1]], "material": {"bump": {}}})")
+                .find("a material \"bump\" is not supported by this version of orchidc yet"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace orchid
