@@ -40,8 +40,13 @@ add_custom_command(
   COMMENT "Embedding the JSON Schema")
 orchid_stage(document SOURCES
   document/json_tree.cpp
+  document/load_source.cpp
   document/units.cpp
+  document/color.cpp
   document/component.cpp
+  document/field_reader.cpp
+  document/read_component.cpp
+  document/read_operation.cpp
   document/read_document.cpp
   document/schema.cpp
   ${ORCHID_GENERATED}/schema_text.inc
