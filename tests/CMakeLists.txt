@@ -9,6 +9,7 @@ target_link_libraries(orchid_test_support PUBLIC orchid GTest::gtest)
 add_executable(orchid_tests
   geometry/polyline_test.cpp
   geometry/ring_crossing_test.cpp
+  document/source_test.cpp
   document/json_tree_test.cpp
   document/read_document_test.cpp
   preprocess/outline_test.cpp

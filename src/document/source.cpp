@@ -1,9 +1,26 @@
+// Source files (byte offsets to lines and UTF-8 columns) and the problems found in them.
 #include "document/source.h"
 
 #include <algorithm>
 #include <cstdio>
 
 namespace orchid {
+namespace {
+
+// How serious a kind is, for Problems::worst.
+int rank(ProblemKind k) {
+  switch (k) {
+    case ProblemKind::ToolFailed: return 5;
+    case ProblemKind::MissingTool: return 4;
+    case ProblemKind::CannotOpen: return 3;
+    case ProblemKind::Io: return 2;
+    case ProblemKind::CannotCreate: return 1;
+    case ProblemKind::BadInput: return 0;
+  }
+  return 0;
+}
+
+}  // namespace
 
 SourceFile::SourceFile(std::string path, std::string text) : path_(std::move(path)), text_(std::move(text)) {
   line_starts_.push_back(0);
@@ -44,7 +61,7 @@ std::string message_number(double x) {
 void Problems::add(Problem p) {
   if (full()) {
     ++dropped_;
-    if (p.kind != ProblemKind::BadInput) worst_dropped_ = p.kind;
+    if (rank(p.kind) > rank(worst_dropped_)) worst_dropped_ = p.kind;
     return;
   }
   list_.push_back(std::move(p));
@@ -60,17 +77,6 @@ void Problems::at(const SourceFile& source, std::size_t offset, std::string comp
 }
 
 ProblemKind Problems::worst() const {
-  auto rank = [](ProblemKind k) {
-    switch (k) {
-      case ProblemKind::ToolFailed: return 5;
-      case ProblemKind::MissingTool: return 4;
-      case ProblemKind::CannotOpen: return 3;
-      case ProblemKind::Io: return 2;
-      case ProblemKind::CannotCreate: return 1;
-      case ProblemKind::BadInput: return 0;
-    }
-    return 0;
-  };
   ProblemKind worst = worst_dropped_;
   for (const Problem& p : list_)
     if (rank(p.kind) > rank(worst)) worst = p.kind;
