@@ -10,8 +10,10 @@ add_executable(orchid_tests
   geometry/polyline_test.cpp
   geometry/ring_crossing_test.cpp
   document/source_test.cpp
+  document/document_test.cpp
   document/json_tree_test.cpp
   document/read_document_test.cpp
+  document/schema_test.cpp
   preprocess/outline_test.cpp
   cutout/triangulate_test.cpp
   cutout/lattice_test.cpp
