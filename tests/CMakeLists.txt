@@ -30,6 +30,7 @@ add_executable(orchid_tests
   export/gltf_writer_test.cpp
   export/pov_writer_test.cpp
   export/output_file_test.cpp
+  export/gltf_reader_test.cpp
   render/camera_test.cpp
   render/png_chunks_test.cpp
   compare/mesh_compare_test.cpp

@@ -4,10 +4,13 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
+#include <optional>
 #include <sstream>
 
 
@@ -43,24 +46,29 @@ Matrix local_matrix(const tinygltf::Node& node) {
   return multiply(t, multiply(r, s));
 }
 
-// Reads accessor `index` as doubles, `width` per element; false if it is malformed.
-bool read_accessor(const tinygltf::Model& model, int index, int width, std::vector<double>& out) {
-  if (index < 0 || index >= static_cast<int>(model.accessors.size())) return false;
+// Reads accessor `index` as doubles, `width` per element; nullopt if it is malformed.
+std::optional<std::vector<double>> read_accessor(const tinygltf::Model& model, int index, int width) {
+  if (index < 0 || index >= static_cast<int>(model.accessors.size())) return std::nullopt;
   const tinygltf::Accessor& a = model.accessors[static_cast<std::size_t>(index)];
-  if (a.sparse.isSparse) return false;  // not read: refused rather than read wrong
-  if (a.bufferView < 0 || a.bufferView >= static_cast<int>(model.bufferViews.size())) return false;
+  if (a.sparse.isSparse) return std::nullopt;  // not read: refused rather than read wrong
+  if (a.bufferView < 0 || a.bufferView >= static_cast<int>(model.bufferViews.size())) return std::nullopt;
   const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(a.bufferView)];
-  if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size())) return false;
+  if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size())) return std::nullopt;
   const std::vector<unsigned char>& data = model.buffers[static_cast<std::size_t>(view.buffer)].data;
   const int components = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
   const int size = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(a.componentType));
-  if (components != width || size <= 0) return false;
-  const std::size_t stride = view.byteStride ? view.byteStride : static_cast<std::size_t>(components * size);
+  if (components != width || size <= 0) return std::nullopt;
+  const std::size_t element = static_cast<std::size_t>(components * size);
+  const std::size_t stride = view.byteStride ? view.byteStride : element;
+  // Every element inside both the view and the buffer, checked without a sum that could
+  // wrap round (a count of 2^62 must not pass for a small one).
+  constexpr std::size_t kMax = std::numeric_limits<std::size_t>::max();
+  if (a.byteOffset > kMax - view.byteOffset) return std::nullopt;
   const std::size_t start = view.byteOffset + a.byteOffset;
-  if (a.count > 0 && (start + (a.count - 1) * stride + static_cast<std::size_t>(components * size) > data.size() ||
-                      start + (a.count - 1) * stride + static_cast<std::size_t>(components * size) > view.byteOffset + view.byteLength))
-    return false;
-  out.resize(a.count * static_cast<std::size_t>(components));
+  const std::size_t end = std::min(data.size(), view.byteLength > kMax - view.byteOffset ? kMax : view.byteOffset + view.byteLength);
+  if (a.count > 0 && (start > end || end - start < element || (a.count - 1) > (end - start - element) / stride))
+    return std::nullopt;
+  std::vector<double> out(a.count * static_cast<std::size_t>(components));
   for (std::size_t i = 0; i < a.count; ++i)
     for (int c = 0; c < components; ++c) {
       const unsigned char* p = data.data() + start + i * stride + static_cast<std::size_t>(c * size);
@@ -70,11 +78,11 @@ bool read_accessor(const tinygltf::Model& model, int index, int width, std::vect
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t u; std::memcpy(&u, p, 4); v = u; break; }
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t u; std::memcpy(&u, p, 2); v = u; break; }
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = *p; break;
-        default: return false;
+        default: return std::nullopt;
       }
       out[i * static_cast<std::size_t>(components) + static_cast<std::size_t>(c)] = v;
     }
-  return true;
+  return out;
 }
 
 bool no_images(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
@@ -145,7 +153,11 @@ std::optional<std::vector<NamedMesh>> meshes_of(const tinygltf::Model& model, co
     for (const auto& scene : model.scenes) roots.insert(roots.end(), scene.nodes.begin(), scene.nodes.end());
   for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, identity});
   std::size_t visited = 0;
-  while (!stack.empty() && visited++ < 100000) {  // a cycle of nodes is malformed, not a hang
+  while (!stack.empty()) {
+    if (visited++ == 100000) {  // a cycle of nodes is malformed, not a hang
+      malformed = true;
+      break;
+    }
     auto [index, parent] = stack.back();
     stack.pop_back();
     if (index < 0 || index >= static_cast<int>(model.nodes.size())) { malformed = true; continue; }
@@ -159,8 +171,10 @@ std::optional<std::vector<NamedMesh>> meshes_of(const tinygltf::Model& model, co
     for (const tinygltf::Primitive& prim : mesh.primitives) {
       if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) continue;
       auto pos = prim.attributes.find("POSITION");
-      std::vector<double> p, idx;
-      if (pos == prim.attributes.end() || !read_accessor(model, pos->second, 3, p)) { malformed = true; continue; }
+      const std::optional<std::vector<double>> read = pos == prim.attributes.end() ? std::nullopt
+                                                                                   : read_accessor(model, pos->second, 3);
+      if (!read) { malformed = true; continue; }
+      const std::vector<double>& p = *read;
       const std::size_t base = out.positions.size(), count = p.size() / 3;
       for (std::size_t i = 0; i < count; ++i) {
         const double x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
@@ -168,8 +182,11 @@ std::optional<std::vector<NamedMesh>> meshes_of(const tinygltf::Model& model, co
                                  world[1] * x + world[5] * y + world[9] * z + world[13],
                                  world[2] * x + world[6] * y + world[10] * z + world[14]});
       }
+      std::vector<double> idx;
       if (prim.indices >= 0) {
-        if (!read_accessor(model, prim.indices, 1, idx)) { malformed = true; continue; }
+        std::optional<std::vector<double>> indices = read_accessor(model, prim.indices, 1);
+        if (!indices) { malformed = true; continue; }
+        idx = std::move(*indices);
       } else {
         for (std::size_t i = 0; i < count; ++i) idx.push_back(static_cast<double>(i));
       }

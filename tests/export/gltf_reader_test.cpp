@@ -1,0 +1,310 @@
+// Reading glTF back: what the writer wrote comes back exactly; a file that is cut
+// short, not glTF, or whose indices and accessors do not fit is refused with a problem
+// that names it.
+#include "export/gltf_reader.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "document/read_document.h"
+#include "export/gltf_writer.h"
+
+namespace orchid {
+namespace {
+
+Flower two_parts() {
+  Problems problems;
+  auto doc = read_document(SourceFile("f.json", R"({"format": "orchid/1", "name": "pair", "units": "cm",
+    "components": [
+      {"id": "left", "kind": "petal", "outline": [[-4, 0], [-1, 0], [-1, 2], [-4, 2]]},
+      {"id": "right", "kind": "sepal", "outline": [[1, 0], [4, 0], [3, 2.5], [1, 2]]}]})"),
+                           problems);
+  return *build_flower(*doc, problems);
+}
+
+std::string base64(const std::string& bytes) {
+  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 3; ++k) v = v << 8 | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    for (std::size_t k = 0; k < 4; ++k) out += k <= n ? digits[(v >> (18 - 6 * k)) & 63] : '=';
+  }
+  return out;
+}
+
+template <typename T>
+void append(std::string& buffer, const std::vector<T>& values) {
+  buffer.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+}
+
+// A hand-made glTF of one node "tri" with one triangle: float positions in buffer view
+// 0 and unsigned short indices in view 1. `edit` changes it before it is written.
+std::string one_triangle(const std::function<void(nlohmann::json&)>& edit = {},
+                         std::vector<std::uint16_t> indices = {0, 1, 2}) {
+  std::string buffer;
+  append(buffer, std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
+  append(buffer, indices);
+  while (buffer.size() % 4) buffer += '\0';
+  nlohmann::json j = {
+      {"asset", {{"version", "2.0"}}},
+      {"buffers", {{{"byteLength", buffer.size()}, {"uri", "data:application/octet-stream;base64," + base64(buffer)}}}},
+      {"bufferViews",
+       {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}},
+        {{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 2 * indices.size()}}}},
+      {"accessors",
+       {{{"bufferView", 0},
+         {"componentType", 5126},
+         {"count", 3},
+         {"type", "VEC3"},
+         {"min", {0, 0, 0}},
+         {"max", {1, 1, 0}}},
+        {{"bufferView", 1}, {"componentType", 5123}, {"count", indices.size()}, {"type", "SCALAR"}}}},
+      {"meshes", {{{"name", "tri-mesh"}, {"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}}}}}}},
+      {"nodes", {{{"name", "tri"}, {"mesh", 0}}}},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"scene", 0},
+  };
+  if (edit) edit(j);
+  return j.dump();
+}
+
+std::optional<std::vector<NamedMesh>> read(const std::string& bytes, Problems& problems) {
+  return read_gltf_meshes_from_memory(bytes, "t.gltf", "", problems);
+}
+
+// Refused, with one BadInput problem naming the file whose message contains `says`.
+void expect_refused(const std::string& bytes, const std::string& says) {
+  Problems problems;
+  EXPECT_FALSE(read(bytes, problems).has_value());
+  ASSERT_EQ(problems.list().size(), 1u);
+  const Problem& p = problems.list()[0];
+  EXPECT_EQ(p.kind, ProblemKind::BadInput);
+  EXPECT_EQ(p.file, "t.gltf");
+  EXPECT_NE(p.message.find(says), std::string::npos) << p.message;
+}
+
+void expect_same_as_flower(const std::vector<NamedMesh>& meshes, const Flower& flower) {
+  ASSERT_EQ(meshes.size(), flower.parts.size());  // the root node has no mesh
+  const double scale = metres_per_unit(flower.units);
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    const Mesh3& m = flower.parts[i].mesh;
+    EXPECT_EQ(meshes[i].name, flower.parts[i].id);
+    ASSERT_EQ(meshes[i].positions.size(), m.positions.size());
+    for (std::size_t v = 0; v < m.positions.size(); ++v) {
+      // Exactly the floats written: no transform, no rounding on the way back.
+      EXPECT_EQ(meshes[i].positions[v].x, static_cast<float>(m.positions[v].x * scale));
+      EXPECT_EQ(meshes[i].positions[v].y, static_cast<float>(m.positions[v].y * scale));
+      EXPECT_EQ(meshes[i].positions[v].z, static_cast<float>(m.positions[v].z * scale));
+    }
+    EXPECT_EQ(meshes[i].triangles, m.triangles);
+  }
+}
+
+TEST(ReadGltf, ReadsBackWhatTheWriterWroteExactly) {
+  const Flower flower = two_parts();
+  Problems problems;
+  const auto meshes = read(write_gltf(flower, GltfContainer::Text), problems);
+  ASSERT_TRUE(meshes.has_value());
+  EXPECT_TRUE(problems.empty());
+  expect_same_as_flower(*meshes, flower);
+}
+
+TEST(ReadGltf, ReadsBackAGlbExactly) {
+  const Flower flower = two_parts();
+  Problems problems;
+  const auto meshes = read_gltf_meshes_from_memory(write_gltf(flower, GltfContainer::Binary), "t.glb", "", problems);
+  ASSERT_TRUE(meshes.has_value());
+  expect_same_as_flower(*meshes, flower);
+}
+
+TEST(ReadGltf, ReadsAFileFromDisk) {
+  const Flower flower = two_parts();
+  const std::string path = ::testing::TempDir() + "gltf_reader_test.glb";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << write_gltf(flower, GltfContainer::Binary);
+  }
+  Problems problems;
+  const auto meshes = read_gltf_meshes(path, problems);
+  std::remove(path.c_str());
+  ASSERT_TRUE(meshes.has_value());
+  expect_same_as_flower(*meshes, flower);
+}
+
+TEST(ReadGltf, AMissingFileCannotBeOpened) {
+  Problems problems;
+  const std::string path = ::testing::TempDir() + "no-such-file.glb";
+  EXPECT_FALSE(read_gltf_meshes(path, problems).has_value());
+  ASSERT_EQ(problems.list().size(), 1u);
+  EXPECT_EQ(problems.list()[0].kind, ProblemKind::CannotOpen);
+  EXPECT_EQ(problems.list()[0].file, path);
+  EXPECT_EQ(format_problem(problems.list()[0]), path + ": error: cannot open");
+}
+
+TEST(ReadGltf, ReadsAHandMadeTriangle) {
+  Problems problems;
+  const auto meshes = read(one_triangle(), problems);
+  ASSERT_TRUE(meshes.has_value()) << (problems.empty() ? "" : problems.list()[0].message);
+  ASSERT_EQ(meshes->size(), 1u);
+  EXPECT_EQ((*meshes)[0].name, "tri");
+  ASSERT_EQ((*meshes)[0].positions.size(), 3u);
+  EXPECT_EQ((*meshes)[0].positions[1].x, 1.0);
+  EXPECT_EQ((*meshes)[0].positions[2].y, 1.0);
+  EXPECT_EQ((*meshes)[0].triangles, (std::vector<Triangle>{{0, 1, 2}}));
+}
+
+TEST(ReadGltf, RefusesAGlbCutShort) {
+  const std::string glb = write_gltf(two_parts(), GltfContainer::Binary);
+  for (std::size_t keep : {glb.size() - 4, glb.size() / 2, std::size_t{20}, std::size_t{4}}) {
+    SCOPED_TRACE(keep);
+    expect_refused(glb.substr(0, keep), "not a glTF file tinygltf can read: ");
+  }
+}
+
+TEST(ReadGltf, RefusesJsonCutShort) {
+  const std::string gltf = write_gltf(two_parts(), GltfContainer::Text);
+  expect_refused(gltf.substr(0, gltf.size() / 2), "not a glTF file tinygltf can read: ");
+}
+
+TEST(ReadGltf, RefusesWhatIsNotGltf) {
+  expect_refused("", "not a glTF file tinygltf can read");
+  expect_refused("{\"asset\": 3}", "not a glTF file tinygltf can read");
+  expect_refused("glTF but not really", "not a glTF file tinygltf can read");
+}
+
+const char* kDoesNotFit = "accessors, indices or nodes that do not fit";
+
+TEST(ReadGltf, RefusesAnAccessorLongerThanItsView) {
+  expect_refused(one_triangle([](nlohmann::json& j) { j["accessors"][0]["count"] = 4; }), kDoesNotFit);
+  // The view itself fits the buffer; the accessor starts too late in it.
+  expect_refused(one_triangle([](nlohmann::json& j) { j["accessors"][0]["byteOffset"] = 4; }), kDoesNotFit);
+}
+
+TEST(ReadGltf, RefusesAHugeAccessorWithoutTryingToReadIt) {
+  // Counts whose byte length wraps round 2^64 to a few bytes.
+  for (std::uint64_t count : {1ull << 62, 0x5555555555555556ull}) {
+    SCOPED_TRACE(count);
+    expect_refused(one_triangle([count](nlohmann::json& j) { j["accessors"][0]["count"] = count; }), kDoesNotFit);
+    expect_refused(one_triangle([count](nlohmann::json& j) { j["accessors"][1]["count"] = count; }), "");
+  }
+}
+
+TEST(ReadGltf, RefusesAnIndexPastTheVertices) { expect_refused(one_triangle({}, {0, 1, 3}), kDoesNotFit); }
+
+TEST(ReadGltf, RefusesAccessorsOfTheWrongShape) {
+  expect_refused(one_triangle([](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 1; }),
+                 kDoesNotFit);  // scalars are not positions
+  // tinygltf itself refuses an accessor that is not there; orchidc need not say it again.
+  expect_refused(one_triangle([](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["indices"] = 7; }), "");
+  expect_refused(
+      one_triangle([](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["attributes"].erase("POSITION"); }),
+      kDoesNotFit);
+}
+
+TEST(ReadGltf, RefusesSparseAccessors) {
+  expect_refused(one_triangle([](nlohmann::json& j) {
+                   j["accessors"][0]["sparse"] = {{"count", 1},
+                                                  {"indices", {{"bufferView", 1}, {"componentType", 5123}}},
+                                                  {"values", {{"bufferView", 0}}}};
+                 }),
+                 "sparse accessors");
+}
+
+TEST(ReadGltf, RefusesANodeThatIsNotThere) {
+  expect_refused(one_triangle([](nlohmann::json& j) { j["scenes"][0]["nodes"] = {0, 5}; }), "");
+}
+
+TEST(ReadGltf, RefusesACycleOfNodes) {
+  Problems problems;
+  const auto meshes = read(one_triangle([](nlohmann::json& j) { j["nodes"][0]["children"] = {0}; }), problems);
+  EXPECT_FALSE(meshes.has_value());
+  ASSERT_EQ(problems.list().size(), 1u);
+  EXPECT_EQ(problems.list()[0].kind, ProblemKind::BadInput);
+}
+
+TEST(ReadGltf, RefusesAnExternalBufferWithoutAFolder) {
+  expect_refused(one_triangle([](nlohmann::json& j) { j["buffers"][0]["uri"] = "triangle.bin"; }), "triangle.bin");
+}
+
+TEST(ReadGltf, AppliesNodeTransformsParentFirst) {
+  Problems problems;
+  const auto meshes = read(one_triangle([](nlohmann::json& j) {
+                             j["nodes"][0]["translation"] = {1, 2, 3};
+                             j["nodes"][0]["scale"] = {2, 2, 2};
+                             j["nodes"].push_back({{"name", "parent"}, {"children", {0}}, {"translation", {10, 0, 0}}});
+                             j["scenes"][0]["nodes"] = {1};
+                           }),
+                           problems);
+  ASSERT_TRUE(meshes.has_value());
+  ASSERT_EQ(meshes->size(), 1u);  // the parent has no mesh
+  const std::vector<Vec3>& p = (*meshes)[0].positions;
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0].x, 11.0);  // (0, 0, 0) scaled, moved by the child, then by the parent
+  EXPECT_EQ(p[0].y, 2.0);
+  EXPECT_EQ(p[0].z, 3.0);
+  EXPECT_EQ(p[1].x, 13.0);  // (1, 0, 0) scaled by 2 first
+  EXPECT_EQ(p[2].y, 4.0);
+}
+
+TEST(ReadGltf, AppliesARotation) {
+  Problems problems;
+  // A quarter turn about z: x goes to y.
+  const double h = std::sqrt(0.5);
+  const auto meshes = read(one_triangle([h](nlohmann::json& j) {
+                             j["nodes"][0]["rotation"] = {0, 0, h, h};
+                           }),
+                           problems);
+  ASSERT_TRUE(meshes.has_value());
+  const Vec3 p = (*meshes)[0].positions[1];
+  EXPECT_NEAR(p.x, 0.0, 1e-12);
+  EXPECT_NEAR(p.y, 1.0, 1e-12);
+}
+
+TEST(ReadGltf, NamesAMeshByItsNodeElseItsMeshElseItsIndex) {
+  Problems problems;
+  auto meshes = read(one_triangle([](nlohmann::json& j) { j["nodes"][0].erase("name"); }), problems);
+  ASSERT_TRUE(meshes.has_value());
+  EXPECT_EQ((*meshes)[0].name, "tri-mesh");
+  meshes = read(one_triangle([](nlohmann::json& j) {
+                  j["nodes"][0].erase("name");
+                  j["meshes"][0].erase("name");
+                }),
+                problems);
+  ASSERT_TRUE(meshes.has_value());
+  EXPECT_EQ((*meshes)[0].name, "node 0");
+}
+
+TEST(ReadGltf, SkipsPrimitivesThatAreNotTriangles) {
+  Problems problems;
+  const auto meshes =
+      read(one_triangle([](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["mode"] = 1; }), problems);
+  ASSERT_TRUE(meshes.has_value());
+  ASSERT_EQ(meshes->size(), 1u);
+  EXPECT_TRUE((*meshes)[0].positions.empty());
+  EXPECT_TRUE((*meshes)[0].triangles.empty());
+}
+
+TEST(ReadGltf, WithoutIndicesTakesTheVerticesInThrees) {
+  Problems problems;
+  const auto meshes =
+      read(one_triangle([](nlohmann::json& j) { j["meshes"][0]["primitives"][0].erase("indices"); }), problems);
+  ASSERT_TRUE(meshes.has_value());
+  EXPECT_EQ((*meshes)[0].triangles, (std::vector<Triangle>{{0, 1, 2}}));
+}
+
+}  // namespace
+}  // namespace orchid
