@@ -31,6 +31,7 @@ add_executable(orchid_tests
   export/pov_writer_test.cpp
   export/output_file_test.cpp
   export/gltf_reader_test.cpp
+  export/analysis_writer_test.cpp
   render/camera_test.cpp
   render/png_chunks_test.cpp
   compare/mesh_compare_test.cpp
