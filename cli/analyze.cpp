@@ -35,8 +35,7 @@ int run_analyze(const AnalyzeArgs& args) {
     if (out == "-") to_stdout = bytes;
     else if (!files.stage(out, bytes, problems)) return report(problems);
   }
-  const int code = finish_outputs(files, to_stdout, problems, "analyze");
-  return code < 0 ? report(problems) : code;
+  return finish_outputs(files, to_stdout, problems, "analyze");
 }
 
 }  // namespace

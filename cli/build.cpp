@@ -1,5 +1,6 @@
 // orchidc build DOC -o OUT...: the whole pipeline, one output per -o.
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,16 +52,17 @@ int run_build(const BuildOptions& options) {
       case Format::Stdout: bytes = write_gltf(*flower, GltfContainer::Text); break;
       case Format::Glb: bytes = write_gltf(*flower, GltfContainer::Binary); break;
       case Format::Pov: bytes = write_pov(*flower, pov); break;
-      case Format::Png:
-        bytes = render_png(write_pov(*flower, pov), pov, RenderOptions().timeout_seconds, problems);
-        if (bytes.empty()) return report(problems);
+      case Format::Png: {
+        std::optional<std::string> png = render_png(write_pov(*flower, pov), pov, RenderOptions().timeout_seconds, problems);
+        if (!png) return report(problems);
+        bytes = std::move(*png);
         break;
+      }
     }
     if (formats[i] == Format::Stdout) to_stdout = bytes;
     else if (!files.stage(options.outputs[i], bytes, problems)) return report(problems);
   }
-  const int code = finish_outputs(files, to_stdout, problems, "build");
-  return code < 0 ? report(problems) : code;
+  return finish_outputs(files, to_stdout, problems, "build");
 }
 
 }  // namespace

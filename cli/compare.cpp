@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -61,8 +62,7 @@ int compare_image_files(const CompareArgs& args) {
     diff_temp = (slash == std::string::npos ? std::string(".") : args.diff.substr(0, slash)) + "/.orchidc-diff-" +
                 std::to_string(::getpid()) + ".png";
   }
-  ImageComparison c;
-  const bool ok = compare_images(args.a, args.b, args.threshold, diff_temp, c, problems);
+  const std::optional<ImageComparison> compared = compare_images(args.a, args.b, args.threshold, diff_temp, problems);
   std::string diff_bytes;
   if (!diff_temp.empty()) {
     std::ifstream in(diff_temp, std::ios::binary);
@@ -71,7 +71,8 @@ int compare_image_files(const CompareArgs& args) {
     diff_bytes = s.str();
     ::unlink(diff_temp.c_str());
   }
-  if (!ok) return report(problems);
+  if (!compared) return report(problems);
+  const ImageComparison& c = *compared;
   if (!c.same_size()) {
     std::printf("differ: the images are %dx%d and %dx%d\n", c.width_a, c.height_a, c.width_b, c.height_b);
     return kDiffer;

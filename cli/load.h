@@ -9,6 +9,7 @@
 #include <string>
 
 #include "document/read_document.h"
+#include "exit_codes.h"
 #include "export/output_file.h"
 #include "export/pov_writer.h"
 #include "flower/flower.h"
@@ -22,15 +23,15 @@ inline bool ends_with(const std::string& s, const char* suffix) {
 }
 
 // Renames the staged outputs into place, then writes `to_stdout` (for an output "-").
-// Returns a problem-mapped exit code, or 0.
+// Returns the exit code: the problems reported if the renames failed, else 0 or 74.
 inline int finish_outputs(OutputSet& files, const std::string& to_stdout, Problems& problems, const char* command) {
-  if (!files.commit(problems)) return -1;
+  if (!files.commit(problems)) return report(problems);
   if (!to_stdout.empty() &&
       (std::fwrite(to_stdout.data(), 1, to_stdout.size(), stdout) != to_stdout.size() || std::fflush(stdout) != 0)) {
     std::fprintf(stderr, "orchidc %s: error: cannot write to standard output\n", command);
-    return 74;
+    return kIoError;
   }
-  return 0;
+  return kOk;
 }
 
 // The document, then each --ops file's operations after its own, in the order given.
@@ -54,9 +55,9 @@ inline void add_ops_option(CLI::App* cmd, std::vector<std::string>& ops) {
 }
 
 // Renders `scene` (written for `pov`) with POV-Ray and prints POV-Ray's warnings;
-// empty on failure, with the problems saying why.
-inline std::string render_png(const std::string& scene, const PovOptions& pov, double timeout_seconds,
-                              Problems& problems) {
+// nullopt on failure, with the problems saying why.
+inline std::optional<std::string> render_png(const std::string& scene, const PovOptions& pov, double timeout_seconds,
+                                             Problems& problems) {
   RenderOptions render;
   render.width = pov.width, render.height = pov.height, render.quality = pov.quality;
   render.timeout_seconds = timeout_seconds;

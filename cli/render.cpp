@@ -1,6 +1,7 @@
 // orchidc render DOC -o OUT.png: a PNG with an automatic camera, rendered by POV-Ray.
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "commands.h"
@@ -18,27 +19,41 @@ struct RenderArgs {
   double timeout = 600;
 };
 
-bool parse_size(const std::string& text, int& w, int& h) {
+struct Size {
+  int width = 0, height = 0;
+};
+
+// "WIDTHxHEIGHT", each 16 to 8192; nullopt for anything else.
+std::optional<Size> parse_size(const std::string& text) {
+  Size s;
   char x = 0;
   char rest = 0;
-  return std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) == 3 && (x == 'x' || x == 'X') && w >= 16 &&
-         h >= 16 && w <= 8192 && h <= 8192;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &s.width, &x, &s.height, &rest) == 3 && (x == 'x' || x == 'X') &&
+      s.width >= 16 && s.height >= 16 && s.width <= 8192 && s.height <= 8192)
+    return s;
+  return std::nullopt;
 }
 
 int run_render(const RenderArgs& args) {
   PovOptions pov;
-  if (!parse_view(args.view, pov.view)) {
+  const std::optional<View> view = parse_view(args.view);
+  if (!view) {
     std::fprintf(stderr, "orchidc render: error: --view must be front, three-quarter, side or top, not '%s'\n", args.view.c_str());
     return kUsage;
   }
-  if (!parse_size(args.size, pov.width, pov.height)) {
+  pov.view = *view;
+  const std::optional<Size> size = parse_size(args.size);
+  if (!size) {
     std::fprintf(stderr, "orchidc render: error: --size must be WIDTHxHEIGHT, each 16 to 8192, not '%s'\n", args.size.c_str());
     return kUsage;
   }
-  if (!parse_quality(args.quality, pov.quality)) {
+  pov.width = size->width, pov.height = size->height;
+  const std::optional<Quality> quality = parse_quality(args.quality);
+  if (!quality) {
     std::fprintf(stderr, "orchidc render: error: --quality must be draft or final, not '%s'\n", args.quality.c_str());
     return kUsage;
   }
+  pov.quality = *quality;
   if (!args.scene.empty() && (args.scene == args.output || !ends_with(args.scene, ".pov"))) {
     std::fprintf(stderr, "orchidc render: error: --scene must be a .pov file other than the output, not '%s'\n",
                  args.scene.c_str());
@@ -56,10 +71,10 @@ int run_render(const RenderArgs& args) {
   auto flower = load_flower(args.document, args.ops, problems);
   if (!flower) return report(problems);
   const std::string scene = write_pov(*flower, pov);
-  const std::string png = render_png(scene, pov, args.timeout, problems);
-  if (png.empty()) return report(problems);
+  const std::optional<std::string> png = render_png(scene, pov, args.timeout, problems);
+  if (!png) return report(problems);
   OutputSet files;
-  if (!files.stage(args.output, png, problems)) return report(problems);
+  if (!files.stage(args.output, *png, problems)) return report(problems);
   if (!args.scene.empty() && !files.stage(args.scene, scene, problems)) return report(problems);
   if (!files.commit(problems)) return report(problems);
   return kOk;

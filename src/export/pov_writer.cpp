@@ -11,11 +11,10 @@ namespace orchid {
 
 const char* quality_name(Quality quality) { return quality == Quality::Draft ? "draft" : "final"; }
 
-bool parse_quality(const std::string& text, Quality& quality) {
-  if (text == "draft") quality = Quality::Draft;
-  else if (text == "final") quality = Quality::Final;
-  else return false;
-  return true;
+std::optional<Quality> parse_quality(const std::string& text) {
+  if (text == "draft") return Quality::Draft;
+  if (text == "final") return Quality::Final;
+  return std::nullopt;
 }
 
 std::string pov_identifier(const std::string& id, std::size_t index) {

@@ -3,6 +3,7 @@
 // flower, one mesh2 per part with normals and uv, and the part's texture.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "flower/flower.h"
@@ -15,7 +16,8 @@ enum class Quality {
   Final,  // an area light for soft shadows
 };
 const char* quality_name(Quality quality);
-bool parse_quality(const std::string& text, Quality& quality);
+// "draft" or "final"; nullopt for anything else.
+std::optional<Quality> parse_quality(const std::string& text);
 
 struct PovOptions {
   View view = View::ThreeQuarter;

@@ -58,12 +58,12 @@ std::string imaging_module_path() {
   return dir + "/../lib/orchidc/orchidc-imaging.so";
 }
 
-bool compare_images(const std::string& a, const std::string& b, double threshold, const std::string& diff_path,
-                    ImageComparison& result, Problems& problems) {
+std::optional<ImageComparison> compare_images(const std::string& a, const std::string& b, double threshold,
+                                              const std::string& diff_path, Problems& problems) {
   const Module& m = module();
   if (!m.compare) {
     problems.add({ProblemKind::MissingTool, "", 0, 0, "", m.error});
-    return false;
+    return std::nullopt;
   }
   OrchidImageCompare out{};
   if (!m.compare(a.c_str(), b.c_str(), threshold, diff_path.c_str(), &out)) {
@@ -73,14 +73,15 @@ bool compare_images(const std::string& a, const std::string& b, double threshold
                              : ::access(file.c_str(), R_OK) != 0 ? ProblemKind::CannotOpen
                                                                  : ProblemKind::BadInput;
     problems.add({kind, file, 0, 0, "", std::string("cannot read the image: ") + out.error});
-    return false;
+    return std::nullopt;
   }
+  ImageComparison result;
   result.width_a = out.width_a, result.height_a = out.height_a, result.width_b = out.width_b, result.height_b = out.height_b;
   result.channels_a = out.channels_a, result.channels_b = out.channels_b;
   result.mean_error = out.mean_error, result.rms_error = out.rms_error, result.max_error = out.max_error;
   result.max_x = out.max_x, result.max_y = out.max_y;
   result.pixels = out.pixels, result.pixels_over = out.pixels_over;
-  return true;
+  return result;
 }
 
 }  // namespace orchid

@@ -4,6 +4,7 @@
 // dlopen on first use.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "document/source.h"
@@ -21,9 +22,12 @@ struct ImageComparison {
 
 // Compares two image files channel by channel. With `diff_path`, also writes the
 // absolute difference, brightened four times, as a PNG there. A missing module is a
-// MissingTool problem, an unreadable image a CannotOpen or BadInput problem.
-bool compare_images(const std::string& a, const std::string& b, double threshold, const std::string& diff_path,
-                    ImageComparison& result, Problems& problems);
+// MissingTool problem, an unreadable image a CannotOpen or BadInput problem, a diff
+// that cannot be written a CannotCreate problem: then nullopt. Images of different
+// sizes or channel counts are not a problem: the result says so (same_size,
+// same_channels) and measures nothing else.
+std::optional<ImageComparison> compare_images(const std::string& a, const std::string& b, double threshold,
+                                              const std::string& diff_path, Problems& problems);
 
 // Where the module is looked for: $ORCHID_IMAGING_MODULE, else orchidc-imaging.so
 // beside the running executable, else ../lib/orchidc/ from it.

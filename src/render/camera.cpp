@@ -16,13 +16,10 @@ const char* view_name(View view) {
   return "front";
 }
 
-bool parse_view(const std::string& text, View& view) {
+std::optional<View> parse_view(const std::string& text) {
   for (View v : {View::Front, View::ThreeQuarter, View::Side, View::Top})
-    if (text == view_name(v)) {
-      view = v;
-      return true;
-    }
-  return false;
+    if (text == view_name(v)) return v;
+  return std::nullopt;
 }
 
 namespace {

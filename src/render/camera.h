@@ -1,6 +1,7 @@
 // An automatic camera (and lights) that frame the whole flower, for each named view.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "flower/flower.h"
@@ -10,8 +11,8 @@ namespace orchid {
 
 enum class View { Front, ThreeQuarter, Side, Top };
 const char* view_name(View view);
-// "front", "three-quarter", "side", "top"; false for anything else.
-bool parse_view(const std::string& text, View& view);
+// "front", "three-quarter", "side", "top"; nullopt for anything else.
+std::optional<View> parse_view(const std::string& text);
 
 // In glTF coordinates: metres, right-handed, +Y up, the front of the flower facing +Z.
 struct Camera {

@@ -17,6 +17,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -43,23 +44,29 @@ bool write_file(const std::string& path, const std::string& bytes) {
 // A temporary folder, removed with everything in it when this goes out of scope.
 class TempDir {
  public:
-  TempDir() {
+  // A new folder under $TMPDIR (else /tmp); nullopt, with errno set, if it cannot be made.
+  static std::optional<TempDir> make() {
     const char* base = std::getenv("TMPDIR");
     std::string pattern = std::string(base && *base ? base : "/tmp") + "/orchidc-render-XXXXXX";
-    if (!::mkdtemp(pattern.data())) return;
+    if (!::mkdtemp(pattern.data())) return std::nullopt;
     // Absolute, since POV-Ray runs inside it and HOME points into it.
     std::error_code ec;
-    path_ = std::filesystem::absolute(pattern, ec).string();
-    if (ec) path_ = pattern;
+    const std::string absolute = std::filesystem::absolute(pattern, ec).string();
+    return TempDir(ec ? pattern : absolute);
   }
+  TempDir(TempDir&& other) noexcept : path_(std::move(other.path_)) { other.path_.clear(); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  TempDir& operator=(TempDir&&) = delete;
   ~TempDir() {
     // Everything in it, whatever POV-Ray left (a .pov-state file after a timeout).
     std::error_code ec;
-    if (!path_.empty()) std::filesystem::remove_all(path_, ec);
+    if (!path_.empty()) std::filesystem::remove_all(path_, ec);  // empty once moved from
   }
   const std::string& path() const { return path_; }
 
  private:
+  explicit TempDir(std::string path) : path_(std::move(path)) {}
   std::string path_;
 };
 
@@ -88,13 +95,14 @@ std::vector<std::string> notable_lines(const std::string& log, bool errors) {
 
 }  // namespace
 
-std::string find_povray() {
+std::optional<std::string> find_povray() {
   auto absolute = [](const std::string& p) {
     std::error_code ec;
     const auto a = std::filesystem::absolute(p, ec);
     return ec ? p : a.string();
   };
-  if (const char* env = std::getenv("ORCHID_POVRAY"); env && *env) return executable(env) ? absolute(env) : "";
+  if (const char* env = std::getenv("ORCHID_POVRAY"); env && *env)
+    return executable(env) ? std::optional<std::string>(absolute(env)) : std::nullopt;
   const char* path = std::getenv("PATH");
   std::string dirs = path ? path : "/usr/bin:/bin";
   std::size_t start = 0;
@@ -104,13 +112,13 @@ std::string find_povray() {
     if (!dir.empty() && executable(dir + "/povray")) return absolute(dir + "/povray");
     start = end + 1;
   }
-  return "";
+  return std::nullopt;
 }
 
 RenderResult render_pov(const std::string& scene, const RenderOptions& options, Problems& problems) {
   RenderResult result;
-  const std::string povray = find_povray();
-  if (povray.empty()) {
+  const std::optional<std::string> found = find_povray();
+  if (!found) {
     const char* env = std::getenv("ORCHID_POVRAY");
     problems.add({ProblemKind::MissingTool, "", 0, 0, "",
                   env && *env ? std::string("ORCHID_POVRAY names '") + env + "', which is not an executable program"
@@ -118,14 +126,16 @@ RenderResult render_pov(const std::string& scene, const RenderOptions& options, 
                                 "on Debian: apt-get install povray"});
     return result;
   }
-  TempDir dir;
-  if (dir.path().empty() || ::mkdir((dir.path() + "/home").c_str(), 0700) != 0 ||
-      ::mkdir((dir.path() + "/home/.povray").c_str(), 0700) != 0 ||
-      ::mkdir((dir.path() + "/home/.povray/3.7").c_str(), 0700) != 0 ||
-      !write_file(dir.path() + "/home/.povray/3.7/povray.conf", "") || !write_file(dir.path() + "/scene.pov", scene)) {
+  const std::string& povray = *found;
+  const std::optional<TempDir> temp = TempDir::make();
+  if (!temp || ::mkdir((temp->path() + "/home").c_str(), 0700) != 0 ||
+      ::mkdir((temp->path() + "/home/.povray").c_str(), 0700) != 0 ||
+      ::mkdir((temp->path() + "/home/.povray/3.7").c_str(), 0700) != 0 ||
+      !write_file(temp->path() + "/home/.povray/3.7/povray.conf", "") || !write_file(temp->path() + "/scene.pov", scene)) {
     problems.add({ProblemKind::Io, "", 0, 0, "", std::string("cannot prepare a folder for POV-Ray: ") + std::strerror(errno)});
     return result;
   }
+  const TempDir& dir = *temp;
 
   // Every option that changes the pixels is given, so that no povray.ini can: PNG,
   // no alpha, sRGB file gamma, no jitter (the same scene gives the same pixels).

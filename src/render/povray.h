@@ -2,6 +2,7 @@
 // display), in a temporary folder that is removed afterwards, with a timeout.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,17 +18,18 @@ struct RenderOptions {
 };
 
 struct RenderResult {
-  std::string png;                    // the image, metadata stripped (empty on failure)
-  std::vector<std::string> warnings;  // POV-Ray's parse warnings and other "Warning:" lines
+  std::optional<std::string> png;     // the image, metadata stripped; nullopt if the render failed
+  std::vector<std::string> warnings;  // POV-Ray's parse warnings and other "Warning:" lines, even on failure
   double seconds = 0;                 // wall time of the POV-Ray run
 };
 
-// The POV-Ray program: $ORCHID_POVRAY if set, else "povray" found on $PATH; empty if
-// there is none.
-std::string find_povray();
+// The POV-Ray program, as an absolute path: $ORCHID_POVRAY if set, else "povray" found
+// on $PATH; nullopt if that names no executable program.
+std::optional<std::string> find_povray();
 
 // Renders `scene` to PNG. A missing POV-Ray is a MissingTool problem; a failed or
 // timed-out render a ToolFailed problem carrying the lines of POV-Ray's log that say why.
+// On any problem the result has no png.
 RenderResult render_pov(const std::string& scene, const RenderOptions& options, Problems& problems);
 
 }  // namespace orchid

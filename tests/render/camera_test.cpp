@@ -63,10 +63,9 @@ TEST(FrameFlowerFront, LooksAlongMinusZAtTheCentre) {
 }
 
 TEST(ParseView, KnowsTheFourViews) {
-  View v;
-  EXPECT_TRUE(parse_view("three-quarter", v));
-  EXPECT_EQ(v, View::ThreeQuarter);
-  EXPECT_FALSE(parse_view("isometric", v));
+  EXPECT_EQ(parse_view("three-quarter"), View::ThreeQuarter);
+  for (View v : {View::Front, View::ThreeQuarter, View::Side, View::Top}) EXPECT_EQ(parse_view(view_name(v)), v);
+  EXPECT_EQ(parse_view("isometric"), std::nullopt);
 }
 
 }  // namespace
