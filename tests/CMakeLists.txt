@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(orchid_test_support STATIC support/shapes.cpp support/mesh_checks.cpp)
+add_library(orchid_test_support STATIC support/shapes.cpp support/mesh_checks.cpp support/scratch_dir.cpp)
 target_include_directories(orchid_test_support PUBLIC support)
 target_link_libraries(orchid_test_support PUBLIC orchid GTest::gtest)
 
@@ -34,6 +34,7 @@ add_executable(orchid_tests
   export/analysis_writer_test.cpp
   render/camera_test.cpp
   render/png_chunks_test.cpp
+  render/povray_test.cpp
   compare/mesh_compare_test.cpp
 )
 target_link_libraries(orchid_tests PRIVATE orchid_test_support nlohmann_json::nlohmann_json GTest::gtest_main)
