@@ -32,12 +32,22 @@ add_executable(orchid_tests
   export/output_file_test.cpp
   export/gltf_reader_test.cpp
   export/analysis_writer_test.cpp
+  imaging/imaging_test.cpp
   render/camera_test.cpp
   render/png_chunks_test.cpp
   render/povray_test.cpp
   compare/mesh_compare_test.cpp
 )
 target_link_libraries(orchid_tests PRIVATE orchid_test_support nlohmann_json::nlohmann_json GTest::gtest_main)
+# The image module is not beside the test executable: its tests are told where it is,
+# and where a module of another version (a stand-in built here) is.
+add_library(orchid_test_wrong_abi_module MODULE support/wrong_abi_module.cpp)
+target_include_directories(orchid_test_wrong_abi_module PRIVATE ${CMAKE_SOURCE_DIR}/src)
+set_target_properties(orchid_test_wrong_abi_module PROPERTIES PREFIX "")
+add_dependencies(orchid_tests orchidc-imaging orchid_test_wrong_abi_module)
+target_compile_definitions(orchid_tests PRIVATE
+  ORCHID_TEST_IMAGING_MODULE="$<TARGET_FILE:orchidc-imaging>"
+  ORCHID_TEST_WRONG_ABI_MODULE="$<TARGET_FILE:orchid_test_wrong_abi_module>")
 gtest_discover_tests(orchid_tests DISCOVERY_TIMEOUT 60)
 
 # Whole-program tests: the real executable, the samples, the goldens, real clients.
