@@ -73,15 +73,22 @@ expect_exit "analyze refuses other formats" 64 "$orchidc" analyze "$sample" -o "
 
 trefoil=$root/samples/cutouts/trefoil.json ops=$root/samples/folded/trefoil.ops.json
 expect_exit "build --ops applies an operations file" 0 "$orchidc" build "$trefoil" --ops "$ops" -o "$tmp/tf.glb"
-"$orchidc" build "$trefoil" -o "$tmp/flat.glb"
-cmp -s "$tmp/tf.glb" "$tmp/flat.glb" && bad "--ops changed nothing" || ok "--ops folds the part"
+# The reference builds must succeed, or a missing file would pass for a difference.
+if "$orchidc" build "$trefoil" -o "$tmp/flat.glb" >"$tmp/out" 2>"$tmp/err"; then
+  cmp -s "$tmp/tf.glb" "$tmp/flat.glb" && bad "--ops changed nothing" || ok "--ops folds the part"
+else
+  bad "--ops folds the part: the reference build without --ops failed (exit $?): $(cat "$tmp/err")"
+fi
 expect_exit "an operations file with a bad fold is bad data" 65 "$orchidc" check "$trefoil" --ops "$root/tests/data/bad/fold-outside.ops.json"
 grep -q "fold-outside.ops.json:[0-9]*:[0-9]*: error: component 'trefoil'" "$tmp/err" && ok "the error is placed in the operations file" || bad "ops error: $(cat "$tmp/err")"
 # Poses in an operations file, on copies the document's arrange made.
 phal=$root/samples/phalaenopsis.json
 expect_exit "an operations file poses the document's copies" 0 "$orchidc" build "$phal" --ops "$root/samples/phalaenopsis.ops.json" -o "$tmp/posed.glb"
-"$orchidc" build "$phal" -o "$tmp/unposed.glb"
-cmp -s "$tmp/posed.glb" "$tmp/unposed.glb" && bad "the operations file's poses changed nothing" || ok "the operations file's poses move the parts"
+if "$orchidc" build "$phal" -o "$tmp/unposed.glb" >"$tmp/out" 2>"$tmp/err"; then
+  cmp -s "$tmp/posed.glb" "$tmp/unposed.glb" && bad "the operations file's poses changed nothing" || ok "the operations file's poses move the parts"
+else
+  bad "the operations file's poses move the parts: the reference build failed (exit $?): $(cat "$tmp/err")"
+fi
 expect_exit "an operations file folding a part the document copied is bad data" 65 "$orchidc" check "$phal" --ops "$root/tests/data/bad/fold-copied.ops.json"
 grep -q "fold-copied.ops.json:2:[0-9]*: error: component 'petal': 'petal' was copied by an earlier mirror or arrange" "$tmp/err" \
   && ok "the fold of a copied part is placed in the operations file" || bad "ops error: $(cat "$tmp/err")"
