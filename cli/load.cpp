@@ -42,7 +42,6 @@ std::optional<std::string> render_png(const std::string& scene, const PovOptions
   render.timeout_seconds = timeout_seconds;
   const RenderResult r = render_pov(scene, render, problems);
   for (const std::string& w : r.warnings) std::fprintf(stderr, "orchidc: warning: POV-Ray: %s\n", w.c_str());
-  if (r.png.empty()) return std::nullopt;
   return r.png;
 }
 

@@ -1,15 +1,20 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(orchid_test_support STATIC support/shapes.cpp support/mesh_checks.cpp support/json_text.cpp)
+add_library(orchid_test_support STATIC support/shapes.cpp support/mesh_checks.cpp support/json_text.cpp
+            support/scratch_dir.cpp)
 target_include_directories(orchid_test_support PUBLIC support)
 target_link_libraries(orchid_test_support PUBLIC orchid GTest::gtest)
 
 # Unit tests mirror src/.
 add_executable(orchid_tests
+  base/source_file_test.cpp
+  base/problems_test.cpp
   geometry/polyline_test.cpp
   geometry/ring_crossing_test.cpp
   cgal/triangulate_test.cpp
+  document/units_test.cpp
+  document/component_test.cpp
   document/json_tree_test.cpp
   document/load_source_test.cpp
   document/color_test.cpp
@@ -17,6 +22,7 @@ add_executable(orchid_tests
   document/read_component_test.cpp
   document/read_operation_test.cpp
   document/read_document_test.cpp
+  document/schema_test.cpp
   preprocess/outline_test.cpp
   cutout/lattice_test.cpp
   cutout/cutout_surface_test.cpp
@@ -32,13 +38,26 @@ add_executable(orchid_tests
   export/gltf_writer_test.cpp
   export/pov_writer_test.cpp
   export/output_file_test.cpp
+  export/gltf_reader_test.cpp
+  export/analysis_writer_test.cpp
   scene/view_test.cpp
   scene/quality_test.cpp
   scene/camera_test.cpp
+  imaging/imaging_test.cpp
   render/png_chunks_test.cpp
+  render/povray_test.cpp
   compare/mesh_compare_test.cpp
 )
 target_link_libraries(orchid_tests PRIVATE orchid_test_support nlohmann_json::nlohmann_json GTest::gtest_main)
+# The image module is not beside the test executable: its tests are told where it is,
+# and where a module of another version (a stand-in built here) is.
+add_library(orchid_test_wrong_abi_module MODULE support/wrong_abi_module.cpp)
+target_include_directories(orchid_test_wrong_abi_module PRIVATE ${CMAKE_SOURCE_DIR}/src)
+set_target_properties(orchid_test_wrong_abi_module PROPERTIES PREFIX "")
+add_dependencies(orchid_tests orchidc-imaging orchid_test_wrong_abi_module)
+target_compile_definitions(orchid_tests PRIVATE
+  ORCHID_TEST_IMAGING_MODULE="$<TARGET_FILE:orchidc-imaging>"
+  ORCHID_TEST_WRONG_ABI_MODULE="$<TARGET_FILE:orchid_test_wrong_abi_module>")
 gtest_discover_tests(orchid_tests DISCOVERY_TIMEOUT 60)
 
 # Whole-program tests: the real executable, the samples, the goldens, real clients.
