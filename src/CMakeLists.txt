@@ -102,6 +102,8 @@ target_link_libraries(orchid_imaging PRIVATE ${CMAKE_DL_LIBS})
 
 orchid_stage(render SOURCES
   render/png_chunks.cpp
+  render/temp_dir.cpp
+  render/child_process.cpp
   render/povray.cpp
   DEPENDS base scene)
 

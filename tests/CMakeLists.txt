@@ -45,6 +45,8 @@ add_executable(orchid_tests
   scene/camera_test.cpp
   imaging/imaging_test.cpp
   render/png_chunks_test.cpp
+  render/temp_dir_test.cpp
+  render/child_process_test.cpp
   render/povray_test.cpp
   compare/mesh_compare_test.cpp
 )
