@@ -52,8 +52,13 @@ int run_build(const BuildArgs& args) {
     std::string bytes;
     switch (formats[i]) {
       case Format::Gltf:
-      case Format::Stdout: bytes = write_gltf(*flower, GltfContainer::Text); break;
-      case Format::Glb: bytes = write_gltf(*flower, GltfContainer::Binary); break;
+      case Format::Stdout:
+      case Format::Glb: {
+        auto gltf = write_gltf(*flower, formats[i] == Format::Glb ? GltfContainer::Binary : GltfContainer::Text, problems);
+        if (!gltf) return report(problems);
+        bytes = std::move(*gltf);
+        break;
+      }
       case Format::Pov: bytes = write_pov(*flower, pov); break;
       case Format::Png: {
         auto png = render_png(write_pov(*flower, pov), pov, RenderOptions().timeout_seconds, problems);

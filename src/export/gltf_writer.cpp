@@ -93,7 +93,7 @@ tinygltf::Value extras_for(const Part& part) {
 
 }  // namespace
 
-std::string write_gltf(const Flower& flower, GltfContainer container) {
+std::optional<std::string> write_gltf(const Flower& flower, GltfContainer container, Problems& problems) {
   tinygltf::Model model;
   model.asset.version = "2.0";
   model.asset.generator = std::string("orchidc ") + kOrchidVersion;
@@ -152,12 +152,20 @@ std::string write_gltf(const Flower& flower, GltfContainer container) {
   model.defaultScene = 0;
   model.buffers[0].data.resize((model.buffers[0].data.size() + 3) / 4 * 4, 0);
 
+  // tinygltf says false, or its JSON library throws (text that is not UTF-8): either is
+  // orchidc's fault, since the reader admits only valid text.
   std::ostringstream out;
   tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/container == GltfContainer::Text,
-                                     /*writeBinary=*/container == GltfContainer::Binary))
-    throw std::runtime_error("tinygltf could not serialise the model");
-  return out.str();
+  std::string why = "tinygltf could not serialise the model";
+  try {
+    if (writer.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/container == GltfContainer::Text,
+                                      /*writeBinary=*/container == GltfContainer::Binary))
+      return out.str();
+  } catch (const std::exception& e) {
+    why += std::string(": ") + e.what();
+  }
+  problems.add({ProblemKind::ToolFailed, "", 0, 0, "", why + " (a bug in orchidc, please report it)"});
+  return std::nullopt;
 }
 
 }  // namespace orchid

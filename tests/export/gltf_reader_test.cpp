@@ -20,6 +20,7 @@
 
 #include "document/read_document.h"
 #include "export/gltf_writer.h"
+#include "written.h"
 
 namespace orchid {
 namespace {
@@ -117,7 +118,7 @@ void expect_same_as_flower(const std::vector<NamedMesh>& meshes, const Flower& f
 TEST(ReadGltf, ReadsBackWhatTheWriterWroteExactly) {
   const Flower flower = two_parts();
   Problems problems;
-  const auto meshes = read(write_gltf(flower, GltfContainer::Text), problems);
+  const auto meshes = read(test::written_gltf(flower, GltfContainer::Text), problems);
   ASSERT_TRUE(meshes.has_value());
   EXPECT_TRUE(problems.empty());
   expect_same_as_flower(*meshes, flower);
@@ -126,7 +127,7 @@ TEST(ReadGltf, ReadsBackWhatTheWriterWroteExactly) {
 TEST(ReadGltf, ReadsBackAGlbExactly) {
   const Flower flower = two_parts();
   Problems problems;
-  const auto meshes = read_gltf_meshes_from_memory(write_gltf(flower, GltfContainer::Binary), "t.glb", "", problems);
+  const auto meshes = read_gltf_meshes_from_memory(test::written_gltf(flower, GltfContainer::Binary), "t.glb", "", problems);
   ASSERT_TRUE(meshes.has_value());
   expect_same_as_flower(*meshes, flower);
 }
@@ -136,7 +137,7 @@ TEST(ReadGltf, ReadsAFileFromDisk) {
   const std::string path = ::testing::TempDir() + "gltf_reader_test.glb";
   {
     std::ofstream out(path, std::ios::binary);
-    out << write_gltf(flower, GltfContainer::Binary);
+    out << test::written_gltf(flower, GltfContainer::Binary);
   }
   Problems problems;
   const auto meshes = read_gltf_meshes(path, problems);
@@ -168,7 +169,7 @@ TEST(ReadGltf, ReadsAHandMadeTriangle) {
 }
 
 TEST(ReadGltf, RefusesAGlbCutShort) {
-  const std::string glb = write_gltf(two_parts(), GltfContainer::Binary);
+  const std::string glb = test::written_gltf(two_parts(), GltfContainer::Binary);
   for (std::size_t keep : {glb.size() - 4, glb.size() / 2, std::size_t{20}, std::size_t{4}}) {
     SCOPED_TRACE(keep);
     expect_refused(glb.substr(0, keep), "not a glTF file tinygltf can read: ");
@@ -176,7 +177,7 @@ TEST(ReadGltf, RefusesAGlbCutShort) {
 }
 
 TEST(ReadGltf, RefusesJsonCutShort) {
-  const std::string gltf = write_gltf(two_parts(), GltfContainer::Text);
+  const std::string gltf = test::written_gltf(two_parts(), GltfContainer::Text);
   expect_refused(gltf.substr(0, gltf.size() / 2), "not a glTF file tinygltf can read: ");
 }
 

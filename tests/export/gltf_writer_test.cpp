@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "document/read_document.h"
+#include "written.h"
 
 namespace orchid {
 namespace {
@@ -24,7 +25,7 @@ Flower sample_flower() {
 }
 
 TEST(WriteGltf, HasARootNodeAndANodeMeshAndMaterialPerPart) {
-  const auto j = nlohmann::json::parse(write_gltf(sample_flower(), GltfContainer::Text));
+  const auto j = nlohmann::json::parse(test::written_gltf(sample_flower(), GltfContainer::Text));
   EXPECT_EQ(j["asset"]["version"], "2.0");
   ASSERT_EQ(j["scenes"].size(), 1u);
   const auto& root = j["nodes"][j["scenes"][0]["nodes"][0].get<int>()];
@@ -54,7 +55,7 @@ TEST(WriteGltf, HasARootNodeAndANodeMeshAndMaterialPerPart) {
 }
 
 TEST(WriteGltf, WritesMetres) {
-  const auto j = nlohmann::json::parse(write_gltf(sample_flower(), GltfContainer::Text));
+  const auto j = nlohmann::json::parse(test::written_gltf(sample_flower(), GltfContainer::Text));
   const auto& root = j["nodes"][j["scenes"][0]["nodes"][0].get<int>()];
   const auto& left = j["nodes"][root["children"][0].get<int>()];
   const auto& prim = j["meshes"][left["mesh"].get<int>()]["primitives"][0];
@@ -66,7 +67,7 @@ TEST(WriteGltf, WritesMetres) {
 }
 
 TEST(WriteGltf, WritesAGlbContainer) {
-  const std::string glb = write_gltf(sample_flower(), GltfContainer::Binary);
+  const std::string glb = test::written_gltf(sample_flower(), GltfContainer::Binary);
   ASSERT_GE(glb.size(), 20u);
   EXPECT_EQ(glb.substr(0, 4), "glTF");
   std::uint32_t version = 0, total = 0;
@@ -78,8 +79,18 @@ TEST(WriteGltf, WritesAGlbContainer) {
 }
 
 TEST(WriteGltf, GivesTheSameBytesEveryTime) {
-  EXPECT_EQ(write_gltf(sample_flower(), GltfContainer::Text), write_gltf(sample_flower(), GltfContainer::Text));
-  EXPECT_EQ(write_gltf(sample_flower(), GltfContainer::Binary), write_gltf(sample_flower(), GltfContainer::Binary));
+  EXPECT_EQ(test::written_gltf(sample_flower(), GltfContainer::Text), test::written_gltf(sample_flower(), GltfContainer::Text));
+  EXPECT_EQ(test::written_gltf(sample_flower(), GltfContainer::Binary), test::written_gltf(sample_flower(), GltfContainer::Binary));
+}
+
+TEST(WriteGltf, TextTinygltfCannotWriteIsAProblemNotAnException) {
+  Flower flower = sample_flower();
+  flower.name = "not \xff UTF-8";  // the reader never admits it; the JSON library throws on it
+  Problems problems;
+  EXPECT_FALSE(write_gltf(flower, GltfContainer::Text, problems));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems.worst(), ProblemKind::ToolFailed);
+  EXPECT_NE(problems.list()[0].message.find("tinygltf could not serialise the model"), std::string::npos);
 }
 
 }  // namespace
