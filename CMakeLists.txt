@@ -42,7 +42,9 @@ add_custom_command(
 # The pipeline, in the order of DESIGN.md section 1.
 add_library(orchid STATIC
   src/geometry/polyline.cpp
+  src/geometry/segment_grid.cpp
   src/geometry/ring_crossing.cpp
+  src/geometry/mesh_adjacency.cpp
   src/geometry/mesh_normals.cpp
   src/geometry/ring_order.cpp
   src/document/source.cpp

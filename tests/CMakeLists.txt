@@ -8,7 +8,12 @@ target_link_libraries(orchid_test_support PUBLIC orchid GTest::gtest)
 # Unit tests mirror src/.
 add_executable(orchid_tests
   geometry/polyline_test.cpp
+  geometry/segment_grid_test.cpp
   geometry/ring_crossing_test.cpp
+  geometry/ring_index_test.cpp
+  geometry/mesh_adjacency_test.cpp
+  geometry/mesh_normals_test.cpp
+  geometry/ring_order_test.cpp
   document/json_tree_test.cpp
   document/read_document_test.cpp
   preprocess/outline_test.cpp

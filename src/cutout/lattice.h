@@ -16,7 +16,8 @@ namespace orchid {
 // from it. A triangular lattice keeps every neighbour equally far, and unlike a square
 // grid has no four cocircular points, so its Delaunay triangulation is unique.
 // Rows are found by a scanline over the ring's edges, and the clearance by a bucket
-// grid of the edges: O(n + points) for a ring whose edges are about `spacing` long.
+// grid of the edges (geometry/segment_grid.h): O(n + points) for a ring whose edges are
+// about `spacing` long.
 std::vector<Vec2> interior_lattice(const std::vector<Vec2>& ring, double spacing, double clearance);
 
 // How many points interior_lattice would return, roughly (area over a lattice cell),

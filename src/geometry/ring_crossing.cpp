@@ -3,10 +3,10 @@
 #include "geometry/ring_crossing.h"
 
 #include <algorithm>
-#include <array>
-#include <cmath>
-#include <cstdint>
-#include <unordered_map>
+#include <utility>
+
+#include "geometry/ring_index.h"
+#include "geometry/segment_grid.h"
 
 namespace orchid {
 namespace {
@@ -56,51 +56,26 @@ std::optional<RingCrossing> find_ring_crossing(const std::vector<Vec2>& ring) {
     if (cross(b - a, c - b) == 0 && dot(b - a, c - b) < 0) consider(i, (i + 1) % n, b);
   }
 
-  // Grid cell: start at the mean edge length and double until bucketing every edge's
-  // bounding box costs at most 8 cells per edge on average.
-  Box2 box;
+  // Edges that meet share a cell of a grid whose cells are about an edge long.
   double total = 0;
+  std::vector<Segment> edges;
   for (std::size_t i = 0; i < n; ++i) {
-    box.add(ring[i]);
     total += distance(ring[i], ring[(i + 1) % n]);
+    edges.push_back({ring[i], ring[(i + 1) % n]});
   }
-  double cell = std::max(total / static_cast<double>(n), 1e-300);
-  auto cells_of = [&](std::size_t i) {
-    auto [a, b] = edge(i);
-    const auto x0 = static_cast<std::int64_t>(std::floor((std::min(a.x, b.x) - box.lo.x) / cell));
-    const auto x1 = static_cast<std::int64_t>(std::floor((std::max(a.x, b.x) - box.lo.x) / cell));
-    const auto y0 = static_cast<std::int64_t>(std::floor((std::min(a.y, b.y) - box.lo.y) / cell));
-    const auto y1 = static_cast<std::int64_t>(std::floor((std::max(a.y, b.y) - box.lo.y) / cell));
-    return std::array<std::int64_t, 4>{x0, x1, y0, y1};
-  };
-  for (;;) {
-    double cost = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      auto [x0, x1, y0, y1] = cells_of(i);
-      cost += static_cast<double>(x1 - x0 + 1) * static_cast<double>(y1 - y0 + 1);
-    }
-    if (cost <= 8.0 * static_cast<double>(n)) break;
-    cell *= 2;
-  }
-
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
-  for (std::size_t i = 0; i < n; ++i) {
-    auto [x0, x1, y0, y1] = cells_of(i);
-    for (auto x = x0; x <= x1; ++x)
-      for (auto y = y0; y <= y1; ++y)
-        grid[(static_cast<std::uint64_t>(x) << 32) ^ static_cast<std::uint64_t>(y)].push_back(static_cast<std::uint32_t>(i));
-  }
+  const SegmentGrid grid(std::move(edges), {}, total / static_cast<double>(n));
   // Many long edges through one cell would make this quadratic; past a budget of pair
   // tests the answer is the best crossing found so far (or none: the caller then says
   // only that the outline crosses itself).
   std::size_t budget = 50'000'000;
-  for (const auto& [key, edges] : grid) {
-    for (std::size_t p = 0; p < edges.size(); ++p) {
-      if (budget < edges.size()) return best;
-      budget -= edges.size();
-      for (std::size_t q = p + 1; q < edges.size(); ++q) {
-        const std::size_t i = edges[p], j = edges[q];
-        if ((i + 1) % n == j || (j + 1) % n == i) continue;  // neighbours, handled above
+  for (std::size_t k = 0; k < grid.cell_count(); ++k) {
+    const SegmentGrid::Cell cell = grid.cell(k);
+    for (std::size_t p = 0; p < cell.size(); ++p) {
+      if (budget < cell.size()) return best;
+      budget -= cell.size();
+      for (std::size_t q = p + 1; q < cell.size(); ++q) {
+        const std::size_t i = cell.first[p], j = cell.first[q];          // i < j
+        if (ring_neighbours(cell.first[p], cell.first[q], n)) continue;  // handled above
         auto [a, b] = edge(i);
         auto [c, d] = edge(j);
         if (auto where = segments_meet(a, b, c, d)) consider(i, j, *where);
