@@ -57,10 +57,19 @@ add_library(orchid STATIC
   src/cutout/triangulate.cpp   # the only CGAL translation unit
   src/cutout/lattice.cpp
   src/cutout/cutout_surface.cpp
+  src/cutout/triangle_dual.cpp
+  src/cutout/teddy_pruning.cpp
+  src/cutout/fold_chains.cpp
+  src/cutout/fold_axes.cpp
+  src/cutout/fallback_axes.cpp
+  src/cutout/foldable_areas.cpp
   src/cutout/fold_analysis.cpp
   src/surface/bspline.cpp
   src/surface/petal.cpp
   src/surface/labellum.cpp
+  src/surface/chordal_axis.cpp
+  src/surface/ring_distance.cpp
+  src/surface/column_layout.cpp
   src/surface/column.cpp
   src/sculpt/fold.cpp
   src/sculpt/snap.cpp

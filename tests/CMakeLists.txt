@@ -20,10 +20,19 @@ add_executable(orchid_tests
   cutout/triangulate_test.cpp
   cutout/lattice_test.cpp
   cutout/cutout_surface_test.cpp
+  cutout/triangle_dual_test.cpp
+  cutout/teddy_pruning_test.cpp
+  cutout/fold_chains_test.cpp
+  cutout/fold_axes_test.cpp
+  cutout/fallback_axes_test.cpp
+  cutout/foldable_areas_test.cpp
   cutout/fold_analysis_test.cpp
   surface/bspline_test.cpp
   surface/petal_test.cpp
   surface/labellum_test.cpp
+  surface/chordal_axis_test.cpp
+  surface/ring_distance_test.cpp
+  surface/column_layout_test.cpp
   surface/column_test.cpp
   sculpt/snap_test.cpp
   sculpt/fold_test.cpp

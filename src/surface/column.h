@@ -1,19 +1,25 @@
 // The column (DESIGN.md section 3; sculpture paper section 8): a closed body inflated
 // from its outline, as Teddy inflates a silhouette (Igarashi et al. 1999), with a
-// circular cross-section about the outline's chordal axis.
+// circular cross-section about the outline's chordal axis (surface/chordal_axis.h).
+//
+// The column needs of the cutout stage only the pruned Teddy triangulation
+// (cutout/teddy_pruning.h): Teddy's chordal axis is drawn on the same pruned
+// triangulation the fold analysis finds its axes on, so a FoldAnalysis (which is one)
+// can be passed as it is.
 #pragma once
 
-#include <vector>
-
-#include "cutout/fold_analysis.h"
+#include "cutout/teddy_pruning.h"
 #include "geometry/mesh.h"
+// The layout build_column inflates best, for the column's users (the flower builds
+// the one from the other).
+#include "surface/column_layout.h"
 
 namespace orchid {
 
-// `flat` is the level-of-detail mesh of the outline (cutout/cutout_surface.h: its first
-// boundary_count vertices are the ring, counter-clockwise), `analysis` the fold analysis
-// of the same ring (cutout/fold_analysis.h: its boundary-only CDT `mesh`, `classes`,
-// `pruned`).
+// `flat` is the level-of-detail mesh of the outline (surface/column_layout.h, or
+// cutout/cutout_surface.h: its first boundary_count vertices are the ring,
+// counter-clockwise), `teddy` the pruned Teddy triangulation of the same ring (its
+// boundary-only CDT `mesh` and `pruned`; a FoldAnalysis of the ring is one).
 //
 // Returns a closed 2-manifold Mesh3 at z around `plane_z`: a front sheet over every
 // vertex of `flat` at z = plane_z + h, h >= 0 the local height of the inflation (0 on the
@@ -33,11 +39,6 @@ namespace orchid {
 // Triangles: the front ones (flat's, with the chords' neighbours split), then the back's.
 //
 // A ring of three vertices with no interior vertex gives a body of no volume.
-// The level-of-detail mesh a column inflates best: `ring` (a prepared outline, its edges
-// about `spacing` long) and its interior lattice, with a collar of points just inside
-// the ring so that the body's steep flanks get two rows of triangles, not one.
-FlatMesh column_layout(const std::vector<Vec2>& ring, double spacing);
-
-Mesh3 build_column(const FlatMesh& flat, const FoldAnalysis& analysis, double plane_z, double back = 0.25);
+Mesh3 build_column(const FlatMesh& flat, const TeddyTriangulation& teddy, double plane_z, double back = 0.25);
 
 }  // namespace orchid

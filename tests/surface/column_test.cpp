@@ -8,17 +8,23 @@
 #include <set>
 #include <string>
 
+#include "column_shapes.h"
 #include "cutout/cutout_surface.h"
+#include "cutout/fold_analysis.h"
 #include "preprocess/outline.h"
 #include "shapes.h"
 
 namespace orchid {
 namespace {
 
-// An outline through the real pipeline: prepared, meshed, analysed, inflated.
+using test::Shape;
+using test::shapes;
+
+// An outline through the real pipeline: prepared, meshed, triangulated as Teddy does,
+// inflated.
 struct Column {
   FlatMesh flat;
-  FoldAnalysis analysis;
+  TeddyTriangulation teddy;
   Mesh3 body;
 };
 
@@ -30,25 +36,9 @@ Column inflate(const std::vector<Vec2>& outline, double spacing, double plane_z 
   const PreparedOutline& p = std::get<PreparedOutline>(prepared);
   Column c;
   c.flat = cutout_layout ? build_cutout_surface(p.ring, p.spacing) : column_layout(p.ring, p.spacing);
-  c.analysis = analyze_folds(p.ring, {0, 0});
-  c.body = build_column(c.flat, c.analysis, plane_z, back);
+  c.teddy = teddy_triangulation(p.ring);
+  c.body = build_column(c.flat, c.teddy, plane_z, back);
   return c;
-}
-
-struct Shape {
-  const char* name;
-  std::vector<Vec2> outline;
-  double spacing;
-};
-
-// DESIGN.md section 3's column, a disc, a strip with right-angled corners, a wavy ring
-// and a dumbbell (two lobes and a neck: junctions in its analysis).
-std::vector<Shape> shapes() {
-  return {{"design_column", {{-2, 0}, {2, 0}, {2.5, 4}, {0, 7}, {-2.5, 4}}, 0.25},
-          {"disc", test::circle(200, 6), 0.4},
-          {"strip", test::rectangle(15, 3), 0.3},
-          {"wavy", test::wavy(400, 8, 0.3, 5), 0.5},
-          {"dumbbell", test::dumbbell(0.2), 0.6}};
 }
 
 // Every triangle has three distinct vertices, every undirected edge is used by exactly
@@ -232,31 +222,6 @@ TEST(BuildColumn, HasFiniteNonNegativeHeightsAndUnitNormals) {
   }
 }
 
-TEST(ColumnLayout, RunsACollarJustInsideTheRingWithWellShapedTriangles) {
-  for (const Shape& shape : shapes()) {
-    auto prepared = prepare_outline(shape.outline, shape.spacing);
-    const PreparedOutline& p = std::get<PreparedOutline>(prepared);
-    const FlatMesh flat = column_layout(p.ring, p.spacing);
-    ASSERT_EQ(flat.boundary_count, p.ring.size()) << shape.name;
-    // Most ring vertices have a collar point within half a spacing of them.
-    std::size_t collared = 0;
-    for (std::size_t i = 0; i < p.ring.size(); ++i)
-      for (std::size_t j = p.ring.size(); j < flat.vertices.size(); ++j)
-        if (distance(flat.vertices[i], flat.vertices[j]) < 0.5 * p.spacing) {
-          ++collared;
-          break;
-        }
-    EXPECT_GT(collared, 3 * p.ring.size() / 4) << shape.name;
-    double smallest = 180;
-    for (const Triangle& t : flat.triangles)
-      for (int k = 0; k < 3; ++k) {
-        const Vec2 a = flat.vertices[t[k]], b = flat.vertices[t[(k + 1) % 3]], c = flat.vertices[t[(k + 2) % 3]];
-        smallest = std::min(smallest, std::acos(std::clamp(dot(b - a, c - a) / (length(b - a) * length(c - a)), -1.0, 1.0)) * 180 / M_PI);
-      }
-    EXPECT_GT(smallest, 10) << shape.name;
-  }
-}
-
 TEST(BuildColumn, IsDeterministic) {
   const Shape s = shapes()[4];
   const Column a = inflate(s.outline, s.spacing), b = inflate(s.outline, s.spacing);
@@ -264,8 +229,21 @@ TEST(BuildColumn, IsDeterministic) {
   for (std::size_t i = 0; i < a.body.positions.size(); ++i) EXPECT_EQ(a.body.positions[i], b.body.positions[i]);
   EXPECT_EQ(a.body.triangles, b.body.triangles);
   // And from the same inputs twice, not only from two identical pipelines.
-  const Mesh3 again = build_column(a.flat, a.analysis, 0);
+  const Mesh3 again = build_column(a.flat, a.teddy, 0);
   for (std::size_t i = 0; i < a.body.positions.size(); ++i) EXPECT_EQ(again.positions[i], a.body.positions[i]);
+}
+
+TEST(BuildColumn, InflatesAFoldAnalysisAsTheTeddyTriangulationItIs) {
+  // The flower passes its fold analysis: the same body as from the triangulation alone.
+  for (const Shape& s : shapes()) {
+    SCOPED_TRACE(s.name);
+    const Column c = inflate(s.outline, s.spacing, 0.5);
+    const FoldAnalysis analysis = analyze_folds(c.teddy.mesh.vertices, {0, 0});
+    const Mesh3 body = build_column(c.flat, analysis, 0.5);
+    EXPECT_EQ(body.triangles, c.body.triangles);
+    ASSERT_EQ(body.positions.size(), c.body.positions.size());
+    for (std::size_t i = 0; i < body.positions.size(); ++i) EXPECT_EQ(body.positions[i], c.body.positions[i]);
+  }
 }
 
 }  // namespace

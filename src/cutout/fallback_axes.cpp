@@ -1,0 +1,137 @@
+// The fall-backs of the sculpture paper's section 6.3. See fallback_axes.h.
+#include "cutout/fallback_axes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <utility>
+
+#include "geometry/polyline.h"
+#include "geometry/ring_index.h"
+
+namespace orchid {
+namespace {
+
+// An outline whose area is this share of its convex hull's has no concavity to fold
+// about (section 6.3's second complication): it gets the default axis of Fig. 10 even
+// where its resampled points made junctions that pruning then removed.
+constexpr double kConvexEnough = 0.95;
+
+// How many of the largest, most equilateral junctions the first complication tries.
+constexpr std::size_t kJunctionsTried = 8;
+
+// Area over convex hull area (Andrew's monotone chain).
+double convexity(const std::vector<Vec2>& ring) {
+  std::vector<Vec2> p = ring;
+  std::sort(p.begin(), p.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::vector<Vec2> hull(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 1] - hull[k - 2], p[i] - hull[k - 2]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(hull[k - 1] - hull[k - 2], p[i] - hull[k - 2]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  hull.resize(k > 1 ? k - 1 : k);
+  const double h = signed_area(hull);
+  return h > 0 ? signed_area(ring) / h : 1;
+}
+
+double triangle_area(const FlatMesh& m, const Triangle& t) {
+  return 0.5 * cross(m.vertices[t[1]] - m.vertices[t[0]], m.vertices[t[2]] - m.vertices[t[0]]);
+}
+
+// The junctions before pruning, largest and most equilateral first (area times the
+// quality 4 sqrt(3) area / sum of squared edges, 1 for an equilateral), at most
+// kJunctionsTried of them.
+std::vector<std::uint32_t> ranked_junctions(const TeddyTriangulation& teddy) {
+  const FlatMesh& m = teddy.mesh;
+  std::vector<std::pair<double, std::uint32_t>> ranked;
+  for (std::uint32_t t = 0; t < m.triangles.size(); ++t) {
+    if (teddy.classes[t] != TriangleClass::Junction) continue;
+    const Triangle& tri = m.triangles[t];
+    double squares = 0;
+    for (int k = 0; k < 3; ++k) squares += std::pow(distance(m.vertices[tri[k]], m.vertices[tri[(k + 1) % 3]]), 2);
+    const double area = triangle_area(m, tri);
+    ranked.push_back({-area * 4 * std::sqrt(3.0) * area / squares, t});  // area x quality
+  }
+  std::sort(ranked.begin(), ranked.end());
+  ranked.resize(std::min(ranked.size(), kJunctionsTried));
+  std::vector<std::uint32_t> out;
+  for (const auto& [rank, t] : ranked) out.push_back(t);
+  return out;
+}
+
+// An edge a junction could fold about: how far its smaller side stands out, over the
+// edge's length, and that side's stretch of the ring.
+struct Candidate {
+  double score;
+  std::pair<std::uint32_t, std::uint32_t> edge;
+  std::uint32_t s, e;  // the smaller side's ring interval
+};
+
+// The edges of `junctions` whose smaller side stands out beyond its semicircle, best
+// first (equals in the order of the junctions and their edges).
+std::vector<Candidate> candidates_of(const FlatMesh& m, const std::vector<std::uint32_t>& junctions) {
+  const std::vector<Vec2>& ring = m.vertices;
+  const std::size_t n = ring.size();
+  std::vector<Candidate> candidates;
+  for (std::uint32_t t : junctions)
+    for (int k = 0; k < 3; ++k) {
+      const auto [u, v] = triangle_edge(m, t, k);
+      // The two sides are the ring from v round to u and from u round to v.
+      const std::size_t left = ring_steps(v, u, n), right = ring_steps(u, v, n);
+      const std::uint32_t s0 = left <= right ? v : u, e0 = left <= right ? u : v;
+      const Vec2 a = ring[u], b = ring[v];
+      const double len = distance(a, b);
+      double depth = 0;
+      for (std::uint32_t i = s0; i != e0; i = static_cast<std::uint32_t>((i + 1) % n))
+        depth = std::max(depth, std::fabs(cross(b - a, ring[i] - a)) / len);
+      if (depth / len > 0.5 * (1 + kSemicircleSlack)) candidates.push_back({depth / len, {u, v}, s0, e0});
+    }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& x, const Candidate& y) { return x.score > y.score; });
+  return candidates;
+}
+
+}  // namespace
+
+void add_pre_pruning_junction_axes(const TeddyTriangulation& teddy, AxisList& axes) {
+  const std::vector<Vec2>& ring = teddy.mesh.vertices;
+  const std::size_t n = ring.size();
+  const bool any_junction_before = std::count(teddy.classes.begin(), teddy.classes.end(), TriangleClass::Junction) > 0;
+  if (!any_junction_before || !(convexity(ring) < kConvexEnough)) return;
+  // The best candidates are kept, one for each stretch of the ring.
+  std::vector<Candidate> kept;
+  for (const Candidate& c : candidates_of(teddy.mesh, ranked_junctions(teddy))) {
+    const bool overlaps = std::any_of(kept.begin(), kept.end(), [&](const Candidate& k) {
+      return in_ring_interval(c.s, k.s, k.e, n) || in_ring_interval(c.e, k.s, k.e, n) ||
+             in_ring_interval(k.s, c.s, c.e, n);
+    });
+    if (overlaps) continue;
+    kept.push_back(c);
+    axes.add(FoldAxis::Kind::JunctionTerminal, c.edge);
+  }
+}
+
+FoldAxis default_axis(const std::vector<Vec2>& ring, Vec2 head) {
+  Vec2 far = ring[0];
+  for (Vec2 p : ring)
+    if (distance(p, head) > distance(far, head)) far = p;
+  const Vec2 q = nearest_point_on_ring(ring, head);
+  Vec2 dir = far - head;
+  if (length(dir) == 0) dir = {0, 1};
+  dir = dir * (1 / length(dir));
+  const Vec2 across{-dir.y, dir.x};
+  // Drawn as far as the part reaches across, either side of q.
+  double lo = 0, hi = 0;
+  for (Vec2 p : ring) lo = std::min(lo, dot(p - q, across)), hi = std::max(hi, dot(p - q, across));
+  FoldAxis axis;
+  axis.kind = FoldAxis::Kind::Default;
+  axis.from = q + across * lo, axis.to = q + across * hi;
+  return axis;
+}
+
+}  // namespace orchid

@@ -1,0 +1,112 @@
+// Foldable areas (sculpture paper Fig. 11 e). See foldable_areas.h.
+#include "cutout/foldable_areas.h"
+
+#include <limits>
+
+#include "geometry/polyline.h"
+#include "geometry/ring_index.h"
+
+namespace orchid {
+namespace {
+
+// The nesting: each area's parent is the smallest larger area whose stretch of the ring
+// holds its own.
+void link_parents(std::vector<FoldableArea>& areas, std::size_t n) {
+  for (std::size_t i = 0; i < areas.size(); ++i) {
+    const FoldableArea& inner = areas[i];
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < areas.size(); ++j) {
+      const FoldableArea& outer = areas[j];
+      if (i == j || outer.area <= inner.area) continue;
+      if (in_ring_interval(inner.ring_begin, outer.ring_begin, outer.ring_end, n) &&
+          in_ring_interval(inner.ring_end, outer.ring_begin, outer.ring_end, n) &&
+          ring_steps(outer.ring_begin, inner.ring_begin, n) <= ring_steps(outer.ring_begin, inner.ring_end, n) &&
+          outer.area < best) {
+        best = outer.area;
+        areas[i].parent = static_cast<int>(j);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<FoldableArea> foldable_areas(const std::vector<Vec2>& ring, const std::vector<FoldAxis>& axes) {
+  // Each axis divides the sheet in two. A side is the stretch of the ring from one end of
+  // the axis round to the other; its area comes from prefix sums of the shoelace terms,
+  // and a polygon of k corners triangulates into k - 2 triangles, so each area is O(1).
+  const std::size_t n = ring.size();
+  std::vector<double> shoelace(n + 1, 0.0);  // shoelace[i]: sum of cross(r_j, r_j+1) for j < i
+  for (std::size_t i = 0; i < n; ++i) shoelace[i + 1] = shoelace[i] + cross(ring[i], ring[(i + 1) % n]);
+  auto side_area = [&](std::uint32_t s0, std::uint32_t e0) {
+    // Edges s0 -> ... -> e0 along the ring, then the chord e0 -> s0.
+    double twice = e0 >= s0 ? shoelace[e0] - shoelace[s0] : (shoelace[n] - shoelace[s0]) + shoelace[e0];
+    twice += cross(ring[e0], ring[s0]);
+    return 0.5 * twice;
+  };
+  std::vector<FoldableArea> areas;
+  for (std::size_t ai = 0; ai < axes.size(); ++ai) {
+    const FoldAxis& axis = axes[ai];
+    for (const auto& [s, e] : {std::pair{axis.a, axis.b}, std::pair{axis.b, axis.a}}) {
+      FoldableArea area;
+      area.axis = static_cast<int>(ai);
+      area.ring_begin = s, area.ring_end = e;
+      area.area = side_area(s, e);
+      area.triangles = ring_steps(s, e, n) + 1 - 2;
+      areas.push_back(std::move(area));
+    }
+  }
+  link_parents(areas, n);
+  return areas;
+}
+
+FoldableArea whole_part(const FlatMesh& mesh) {
+  FoldableArea whole;
+  whole.axis = 0;
+  whole.whole = true;
+  whole.triangles = mesh.triangles.size();
+  whole.area = signed_area(mesh.vertices);
+  return whole;
+}
+
+bool area_holds_ring_vertex(const FoldableArea& area, std::uint32_t i, std::size_t n) {
+  return area.whole || in_ring_interval(i, area.ring_begin, area.ring_end, n);
+}
+
+std::vector<Vec2> area_perimeter(const std::vector<Vec2>& ring, const FoldableArea& area) {
+  if (!area.polygon.empty()) return area.polygon;
+  if (area.whole) return ring;
+  std::vector<Vec2> out;
+  for (std::uint32_t i = area.ring_begin;; i = static_cast<std::uint32_t>((i + 1) % ring.size())) {
+    out.push_back(ring[i]);
+    if (i == area.ring_end) break;
+  }
+  return out;
+}
+
+std::optional<std::size_t> pick_area(const FlatMesh& m, const std::vector<FoldableArea>& areas, Vec2 p) {
+  // The boundary-only triangle under p (on an edge, either); an area holds it when its
+  // stretch of the ring holds all three corners.
+  const Triangle* under = nullptr;
+  for (const Triangle& t : m.triangles) {
+    const Vec2 a = m.vertices[t[0]], b = m.vertices[t[1]], c = m.vertices[t[2]];
+    if (cross(b - a, p - a) >= 0 && cross(c - b, p - b) >= 0 && cross(a - c, p - c) >= 0) {
+      under = &t;
+      break;
+    }
+  }
+  if (!under) return std::nullopt;
+  const Triangle& tri = *under;
+  std::optional<std::size_t> best;
+  for (std::size_t i = 0; i < areas.size(); ++i) {
+    const FoldableArea& a = areas[i];
+    if (!a.polygon.empty()) continue;  // a crease's pieces are lifted by their crease, not picked
+    const bool holds = area_holds_ring_vertex(a, tri[0], m.vertices.size()) &&
+                       area_holds_ring_vertex(a, tri[1], m.vertices.size()) &&
+                       area_holds_ring_vertex(a, tri[2], m.vertices.size());
+    if (holds && a.area > 0 && (!best || a.area < areas[*best].area)) best = i;
+  }
+  return best;
+}
+
+}  // namespace orchid
