@@ -21,7 +21,9 @@ target_include_directories(orchid_base PUBLIC ${ORCHID_GENERATED})  # version.h
 
 orchid_stage(geometry SOURCES
   geometry/polyline.cpp
+  geometry/segment_grid.cpp
   geometry/ring_crossing.cpp
+  geometry/mesh_adjacency.cpp
   geometry/mesh_normals.cpp
   geometry/ring_order.cpp)
 
@@ -59,6 +61,12 @@ orchid_stage(preprocess SOURCES preprocess/outline.cpp DEPENDS geometry cgal)
 orchid_stage(cutout SOURCES
   cutout/lattice.cpp
   cutout/cutout_surface.cpp
+  cutout/triangle_dual.cpp
+  cutout/teddy_pruning.cpp
+  cutout/fold_chains.cpp
+  cutout/fold_axes.cpp
+  cutout/fallback_axes.cpp
+  cutout/foldable_areas.cpp
   cutout/fold_analysis.cpp
   DEPENDS geometry cgal)
 
@@ -66,6 +74,9 @@ orchid_stage(surface SOURCES
   surface/bspline.cpp
   surface/petal.cpp
   surface/labellum.cpp
+  surface/chordal_axis.cpp
+  surface/ring_distance.cpp
+  surface/column_layout.cpp
   surface/column.cpp
   DEPENDS geometry cgal cutout document)
 

@@ -11,7 +11,12 @@ add_executable(orchid_tests
   base/source_file_test.cpp
   base/problems_test.cpp
   geometry/polyline_test.cpp
+  geometry/segment_grid_test.cpp
   geometry/ring_crossing_test.cpp
+  geometry/ring_index_test.cpp
+  geometry/mesh_adjacency_test.cpp
+  geometry/mesh_normals_test.cpp
+  geometry/ring_order_test.cpp
   cgal/triangulate_test.cpp
   document/units_test.cpp
   document/component_test.cpp
@@ -26,10 +31,19 @@ add_executable(orchid_tests
   preprocess/outline_test.cpp
   cutout/lattice_test.cpp
   cutout/cutout_surface_test.cpp
+  cutout/triangle_dual_test.cpp
+  cutout/teddy_pruning_test.cpp
+  cutout/fold_chains_test.cpp
+  cutout/fold_axes_test.cpp
+  cutout/fallback_axes_test.cpp
+  cutout/foldable_areas_test.cpp
   cutout/fold_analysis_test.cpp
   surface/bspline_test.cpp
   surface/petal_test.cpp
   surface/labellum_test.cpp
+  surface/chordal_axis_test.cpp
+  surface/ring_distance_test.cpp
+  surface/column_layout_test.cpp
   surface/column_test.cpp
   sculpt/snap_test.cpp
   sculpt/fold_test.cpp
