@@ -277,12 +277,13 @@ bool apply_operations(const std::vector<std::pair<std::size_t, const Operation*>
       double dmax = 0;
       for (std::size_t i = 0; i < f.moving.size(); ++i)
         if (f.moving[i]) dmax = std::max(dmax, std::fabs(dot(part.flat.vertices[i] - f.spec.origin, f.spec.normal)));
-      f.spec.angle = angle_from_drag(f.spec, fold->at, *fold->drag, dmax);
-      if (f.spec.angle < 0) {
+      const std::optional<double> dragged = angle_from_drag(f.spec, fold->at, *fold->drag, dmax);
+      if (!dragged) {
         op->problem(problems, fold->drag_offset, "a drag away from the fold axis cannot fold the area: drag toward it");
         ok = false;
         continue;
       }
+      f.spec.angle = *dragged;
     }
     f.depth = depth_of(part.analysis, area);
     f.axis = area.axis;

@@ -102,11 +102,11 @@ void apply_fold(const FoldSpec& f, const std::vector<Vec2>& flat, const std::vec
   }
 }
 
-double angle_from_drag(const FoldSpec& f, Vec2 at, Vec2 drag, double dmax) {
+std::optional<double> angle_from_drag(const FoldSpec& f, Vec2 at, Vec2 drag, double dmax) {
   const double d_at = dot(at - f.origin, f.normal);
-  if (d_at <= 0 || dmax <= 0) return -1;
+  if (d_at <= 0 || dmax <= 0) return std::nullopt;
   const double wanted = d_at + dot(drag, f.normal);
-  if (wanted > d_at) return -1;
+  if (wanted > d_at) return std::nullopt;
   // Where `at` is seen (its distance from the axis in the front view) after folding by a.
   auto seen = [&](double a) {
     FoldSpec g = f;

@@ -1,6 +1,7 @@
 // Folding a foldable area about its axis (sculpture paper sections 6.4, 6.5 and 9).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "document/fold_law.h"
@@ -39,8 +40,9 @@ void apply_fold(const FoldSpec& fold, const std::vector<Vec2>& anchor, const std
 // The angle (radians) that makes the point `at` look dragged by `drag` in the front view
 // (section 7.2: a drag orthogonal to the axis): under the fold's law, arc and rigidity,
 // its distance from the axis as seen from the front becomes d_at + drag . normal.
-// Solved by bisection over the angles for which that distance still shrinks. Negative
-// when the drag is away from the axis, which a fold cannot show.
-double angle_from_drag(const FoldSpec& fold, Vec2 at, Vec2 drag, double dmax);
+// Solved by bisection over the angles for which that distance still shrinks. nullopt
+// when the drag is away from the axis, which a fold cannot show (or `at` is not on the
+// side that moves, or nothing moves).
+std::optional<double> angle_from_drag(const FoldSpec& fold, Vec2 at, Vec2 drag, double dmax);
 
 }  // namespace orchid

@@ -138,8 +138,10 @@ TEST(AngleFromDrag, MakesThePickedPointLookDraggedInTheFrontView) {
   const FoldSpec f = about_y_axis(0);
   const Vec2 at{8, 0.5}, drag{-3, 0.7};  // toward the axis by 3 (the 0.7 along it is ignored)
   FoldSpec g = f;
-  g.angle = angle_from_drag(f, at, drag, 10);
-  ASSERT_GT(g.angle, 0);
+  const std::optional<double> angle = angle_from_drag(f, at, drag, 10);
+  ASSERT_TRUE(angle);
+  ASSERT_GT(*angle, 0);
+  g.angle = *angle;
   std::vector<Vec2> one{at};
   std::vector<char> moves{1};
   std::vector<Vec3> pos{{at.x, at.y, 0}};
@@ -147,7 +149,7 @@ TEST(AngleFromDrag, MakesThePickedPointLookDraggedInTheFrontView) {
   s.flat.push_back(at), s.moving.push_back(1), s.positions.push_back({at.x, at.y, 0});
   apply_fold(g, s.flat, s.moving, s.positions);
   EXPECT_NEAR(s.positions.back().x, 5.0, 1e-9);
-  EXPECT_LT(angle_from_drag(f, at, {1, 0}, 10), 0);  // away from the axis: no fold shows that
+  EXPECT_FALSE(angle_from_drag(f, at, {1, 0}, 10));  // away from the axis: no fold shows that
 }
 
 TEST(AngleFromDrag, HoldsForTheIsometricLawAndAnArcToo) {
@@ -156,8 +158,10 @@ TEST(AngleFromDrag, HoldsForTheIsometricLawAndAnArcToo) {
     FoldSpec f = about_y_axis(0, FoldLaw::Isometric);
     f.arc = arc;
     const Vec2 at{8, 0.5};
-    f.angle = angle_from_drag(f, at, {-3, 0}, 10);
-    ASSERT_GT(f.angle, 0);
+    const std::optional<double> angle = angle_from_drag(f, at, {-3, 0}, 10);
+    ASSERT_TRUE(angle);
+    ASSERT_GT(*angle, 0);
+    f.angle = *angle;
     s.flat.push_back(at), s.moving.push_back(1), s.positions.push_back({at.x, at.y, 0});
     apply_fold(f, s.flat, s.moving, s.positions);
     EXPECT_NEAR(s.positions.back().x, 5.0, 1e-6) << arc;
