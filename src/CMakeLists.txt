@@ -67,11 +67,28 @@ orchid_stage(surface SOURCES
 orchid_stage(sculpt SOURCES
   sculpt/fold.cpp
   sculpt/snap.cpp
+  sculpt/crease.cpp
+  sculpt/part.cpp
+  sculpt/mesh_flood.cpp
+  sculpt/fold_stretch.cpp
+  sculpt/fold_plan.cpp
+  sculpt/fold_part.cpp
+  sculpt/pose.cpp
+  sculpt/arrange.cpp
   DEPENDS geometry cutout document)
 
 orchid_stage(flower SOURCES
+  flower/part_names.cpp
+  flower/layers.cpp
+  flower/part_limits.cpp
+  flower/part_outline.cpp
+  flower/new_part.cpp
+  flower/cutout_part.cpp
+  flower/column_part.cpp
+  flower/three_stroke_part.cpp
+  flower/profile_part.cpp
+  flower/heading.cpp
   flower/flower.cpp
-  flower/pose.cpp
   DEPENDS base document preprocess cutout surface sculpt)
 
 # Camera framing, views and render quality: shared by the glTF and POV-Ray writers.

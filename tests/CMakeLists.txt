@@ -22,8 +22,8 @@ add_executable(orchid_tests
   surface/column_test.cpp
   sculpt/snap_test.cpp
   sculpt/fold_test.cpp
+  sculpt/pose_test.cpp
   flower/flower_test.cpp
-  flower/pose_test.cpp
   export/gltf_writer_test.cpp
   export/pov_writer_test.cpp
   export/output_file_test.cpp

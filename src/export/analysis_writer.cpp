@@ -42,6 +42,7 @@ std::string write_analysis_json(const Flower& flower) {
   doc["components"] = nlohmann::ordered_json::array();
   for (const Part& part : flower.parts) {
     const FoldAnalysis& a = part.analysis;
+    const FoldSites sites = fold_sites(part);  // the analysis's axes and areas, then the creases'
     nlohmann::ordered_json c;
     c["id"] = part.id;
     c["surface"] = part.surface == SurfaceKind::ThreeStroke ? "three-stroke"
@@ -52,22 +53,23 @@ std::string write_analysis_json(const Flower& flower) {
     c["triangles"] = class_counts(a, false);
     c["pruned"] = class_counts(a, true);
     c["fold_axes"] = nlohmann::ordered_json::array();
-    for (std::size_t i = 0; i < a.axes.size(); ++i) {
+    for (std::size_t i = 0; i < sites.axes.size(); ++i) {
       nlohmann::ordered_json axis;
       axis["id"] = i;
-      axis["from"] = point(a.axes[i].from);
-      axis["to"] = point(a.axes[i].to);
-      axis["kind"] = axis_kind_name(a.axes[i].kind);
+      axis["from"] = point(sites.axes[i].from);
+      axis["to"] = point(sites.axes[i].to);
+      axis["kind"] = axis_kind_name(sites.axes[i].kind);
       c["fold_axes"].push_back(axis);
     }
     c["foldable_areas"] = nlohmann::ordered_json::array();
-    for (std::size_t i = 0; i < a.areas.size(); ++i) {
+    for (std::size_t i = 0; i < sites.areas.size(); ++i) {
+      const FoldableArea& fa = sites.areas[i];
       nlohmann::ordered_json area;
       area["id"] = i;
-      area["axis"] = a.areas[i].axis;
-      area["parent"] = a.areas[i].parent < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(a.areas[i].parent);
-      area["area"] = rounded(a.areas[i].area);
-      area["triangles"] = a.areas[i].triangles;
+      area["axis"] = fa.axis;
+      area["parent"] = fa.parent < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(fa.parent);
+      area["area"] = rounded(fa.area);
+      area["triangles"] = fa.triangles;
       c["foldable_areas"].push_back(area);
     }
     // What each fold or crease did, and the worst edge stretch that fold alone gives the
@@ -153,6 +155,7 @@ std::string write_analysis_svg(const Flower& flower) {
       .num(box.size().x + 2 * margin).text("\" height=\"").num(box.size().y + 2 * margin).text("\" fill=\"#ffffff\"/>\n");
   for (const Part& part : flower.parts) {
     const FoldAnalysis& a = part.analysis;
+    const FoldSites sites = fold_sites(part);  // numbered as in the analysis JSON
     s.text("<g id=\"").text(escape(part.id)).text("\">\n");
     // Triangles by class; pruned ones faded, in their class before pruning.
     for (std::size_t t = 0; t < a.mesh.triangles.size(); ++t) {
@@ -165,11 +168,12 @@ std::string write_analysis_svg(const Flower& flower) {
     }
     // Foldable areas, outlined dashed: the smaller side of each axis (the larger is the
     // rest of the part, and outlining it too would hide the outline).
-    for (std::size_t i = 0; i < a.areas.size(); ++i) {
-      const FoldableArea& area = a.areas[i];
-      const bool pair = i + 1 < a.areas.size() && a.areas[i + 1].axis == area.axis;
-      const bool pair_before = i > 0 && a.areas[i - 1].axis == area.axis;
-      if ((pair && a.areas[i + 1].area < area.area) || (pair_before && a.areas[i - 1].area <= area.area)) continue;
+    const std::vector<FoldableArea>& areas = sites.areas;
+    for (std::size_t i = 0; i < areas.size(); ++i) {
+      const FoldableArea& area = areas[i];
+      const bool pair = i + 1 < areas.size() && areas[i + 1].axis == area.axis;
+      const bool pair_before = i > 0 && areas[i - 1].axis == area.axis;
+      if ((pair && areas[i + 1].area < area.area) || (pair_before && areas[i - 1].area <= area.area)) continue;
       const std::vector<Vec2> perimeter = area_perimeter(a, area);
       s.text("<polygon points=\"");
       for (std::size_t k = 0; k < perimeter.size(); ++k) s.text(k ? " " : "").xy(perimeter[k]);
@@ -181,8 +185,8 @@ std::string write_analysis_svg(const Flower& flower) {
     for (std::size_t i = 0; i < a.mesh.vertices.size(); ++i) s.text(i ? " " : "").xy(a.mesh.vertices[i]);
     s.text("\" fill=\"none\" stroke=\"#222222\" stroke-width=\"").num(line * 1.5).text("\"/>\n");
     // Axes, numbered as in the analysis JSON.
-    for (std::size_t i = 0; i < a.axes.size(); ++i) {
-      const FoldAxis& axis = a.axes[i];
+    for (std::size_t i = 0; i < sites.axes.size(); ++i) {
+      const FoldAxis& axis = sites.axes[i];
       s.text("<line x1=\"").num(axis.from.x).text("\" y1=\"").num(-axis.from.y).text("\" x2=\"").num(axis.to.x)
           .text("\" y2=\"").num(-axis.to.y).text("\" stroke=\"#c0183c\" stroke-width=\"").num(line * 3)
           .text("\" stroke-linecap=\"round\"/>\n");

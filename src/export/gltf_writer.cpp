@@ -75,10 +75,11 @@ tinygltf::Value extras_for(const Part& part) {
   tinygltf::Value::Object orchid;
   orchid["kind"] = tinygltf::Value(std::string(kind_name(part.kind)));
   orchid["layer"] = tinygltf::Value(part.layer);
-  // The fold axes of the analysis, in document units on the canvas (the sketch as
-  // drawn). tinygltf writes an empty array as null, so a part without axes has no key.
+  // The fold axes of the analysis and the creases, in document units on the canvas (the
+  // sketch as drawn). tinygltf writes an empty array as null, so a part without axes has
+  // no key.
   tinygltf::Value::Array axes;
-  for (const FoldAxis& a : part.analysis.axes) {
+  for (const FoldAxis& a : fold_sites(part).axes) {
     tinygltf::Value::Object axis;
     axis["kind"] = tinygltf::Value(std::string(axis_kind_name(a.kind)));
     axis["from"] = tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(a.from.x), tinygltf::Value(a.from.y)});

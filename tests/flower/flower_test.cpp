@@ -5,6 +5,7 @@
 #include <map>
 
 #include "document/read_document.h"
+#include "flower/layers.h"
 #include "mesh_checks.h"
 
 namespace orchid {
@@ -214,7 +215,7 @@ TEST(Operations, FoldChildrenBeforeParentsWhateverTheirOrder) {
   ASSERT_TRUE(a && b);
   const Part& part = a->parts[0];
   ASSERT_EQ(part.folds.size(), 2u);
-  EXPECT_EQ(part.analysis.areas[static_cast<std::size_t>(part.folds[0].area)].parent, part.folds[1].area);  // child first
+  EXPECT_EQ(fold_sites(part).areas[static_cast<std::size_t>(part.folds[0].area)].parent, part.folds[1].area);  // child first
   for (std::size_t i = 0; i < a->parts[0].mesh.positions.size(); ++i)
     EXPECT_NEAR(length(a->parts[0].mesh.positions[i] - b->parts[0].mesh.positions[i]), 0, 1e-12);
 }
@@ -327,7 +328,8 @@ TEST(Operations, CreaseLiftsTheSideAsAHinge) {
   auto flower = with_ops(R"({"crease": {"component": "t", "line": [[16, -9], [16, 9]], "side": [20, 0], "angle": 90}})", problems);
   ASSERT_TRUE(flower) << format_problem(problems.list().at(0));
   const Part& part = flower->parts[0];
-  ASSERT_EQ(part.analysis.axes.back().kind, FoldAxis::Kind::Crease);
+  ASSERT_EQ(part.creases.size(), 1u);
+  ASSERT_EQ(part.creases.back().axis.kind, FoldAxis::Kind::Crease);
   for (std::size_t i = 0; i < part.flat.vertices.size(); ++i)
     if (part.flat.vertices[i].x > 16.5) {
       // A 90-degree hinge stands the piece up: x is back on the crease line.

@@ -1,4 +1,4 @@
-#include "flower/pose.h"
+#include "sculpt/pose.h"
 
 #include <gtest/gtest.h>
 
@@ -8,6 +8,8 @@
 #include <set>
 
 #include "document/read_document.h"
+#include "flower/flower.h"
+#include "flower/layers.h"
 
 namespace orchid {
 namespace {

@@ -1,13 +1,17 @@
 // Posing parts about the flower head (sculpture paper section 8.3): rotations that never
 // twist a part about its own length, the virtual trackball for those who want every
 // rotation, and the mirror copy that gives the flower its bilateral symmetry (section 8).
+// The arrange, which poses a sepal and a petal with copies of each, is sculpt/arrange.h.
 #pragma once
 
 #include <array>
 #include <optional>
+#include <string>
 
-#include "flower/flower.h"
+#include "base/problems.h"
+#include "document/operation.h"
 #include "geometry/vec.h"
+#include "sculpt/part.h"
 
 namespace orchid {
 
@@ -39,13 +43,23 @@ std::optional<Rotation> yaw_pitch_rotation(Vec3 across, double yaw_degrees, doub
 // hyperbolic sheet that joins it smoothly; the rotation takes the one to the other.
 Rotation trackball_rotation(Vec2 from, Vec2 to, double radius);
 
+// The rotation a rotate operation asks of `part`: its trackball drag, on a ball about
+// the head as large as the part's reach of it, or its yaw and pitch. nullopt, the problem
+// placed at the operation, when a pitch is asked of a part centred on the head.
+std::optional<Rotation> requested_rotation(const Operation& op, const RotateOp& rotate, const Part& part, Vec2 head,
+                                           Problems& problems);
+
+// The problem that `part`, centred on the head, has no direction to `what`, at `op`.
+void refuse_centred(const Operation& op, const Part& part, const std::string& what, Problems& problems);
+
 // Turns the posed surface, and the part's heading and across, about `pivot`; the flat
 // layout and its analysis are the part's own and do not move.
 void rotate_part(Part& part, Vec3 pivot, const Rotation& rotation);
 
 // The part mirrored about the vertical line x = head.x, posed surface and flat layout
 // alike, turned so that its triangles and ring stay counter-clockwise, with its own fold
-// analysis. Its fold records stay with the original.
+// analysis. Its fold records and creases stay with the original (the copy's analysis has
+// no creases to number them by).
 Part mirrored_part(const Part& part, Vec2 head);
 
 }  // namespace orchid

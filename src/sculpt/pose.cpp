@@ -1,5 +1,8 @@
-#include "flower/pose.h"
+// Rotations, the trackball and mirror copies of parts about the head (sculpture paper
+// section 8.3).
+#include "sculpt/pose.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/ring_order.h"
@@ -55,6 +58,24 @@ Rotation trackball_rotation(Vec2 from, Vec2 to, double radius) {
   return axis_rotation(axis * (1 / s), std::atan2(s, dot(a, b)));
 }
 
+std::optional<Rotation> requested_rotation(const Operation& op, const RotateOp& rotate, const Part& part, Vec2 head,
+                                           Problems& problems) {
+  if (rotate.trackball) {
+    const Vec3 pivot{head.x, head.y, 0};
+    double reach = 0;
+    for (const Vec3& p : part.mesh.positions) reach = std::max(reach, length(p - pivot));
+    const auto& [from, to] = *rotate.trackball;
+    return trackball_rotation(from - head, to - head, reach);
+  }
+  std::optional<Rotation> r = yaw_pitch_rotation(part.across, rotate.yaw, rotate.pitch);
+  if (!r) refuse_centred(op, part, "tip it in: use a \"trackball\"", problems);
+  return r;
+}
+
+void refuse_centred(const Operation& op, const Part& part, const std::string& what, Problems& problems) {
+  op.problem(problems, op.offset, "'" + part.id + "' is centred on the head, so it has no direction to " + what);
+}
+
 void rotate_part(Part& part, Vec3 pivot, const Rotation& rotation) {
   for (Vec3& p : part.mesh.positions) p = pivot + rotation(p - pivot);
   for (Vec3& n : part.mesh.normals) n = rotation(n);
@@ -71,6 +92,7 @@ Part mirrored_part(const Part& part, Vec2 head) {
   // The mirror runs the ring clockwise and turns every face over: both put back.
   reverse_ring(copy.flat, copy.mesh);
   copy.folds.clear();
+  copy.creases.clear();
   // A mirror is not a rotation: across = heading x view axis changes sign with it.
   copy.heading.x = -copy.heading.x;
   copy.across = {copy.across.x, -copy.across.y, -copy.across.z};

@@ -1,0 +1,20 @@
+// The limits a part's outline must keep before anything is built on it: large enough,
+// against its distance from the origin, for glTF's float32 positions, and a detail that
+// puts no absurd number of points on it or inside it (BuildLimits).
+#pragma once
+
+#include <optional>
+
+#include "base/problems.h"
+#include "document/document.h"
+#include "flower/flower.h"
+
+namespace orchid {
+
+// The spacing the outline of `c` (at least 3 points) is to be resampled at, its detail
+// or the default for it (preprocess/outline.h), within those limits. nullopt otherwise,
+// the problem placed at the outline or at its detail.
+std::optional<double> limited_spacing(const Document& doc, const Component& c, const BuildLimits& limits,
+                                      Problems& problems);
+
+}  // namespace orchid

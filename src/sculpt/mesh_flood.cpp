@@ -1,0 +1,52 @@
+// Flooding a mesh from an area's stretch of the ring, up to its fold axis.
+#include "sculpt/mesh_flood.h"
+
+#include <cmath>
+
+namespace orchid {
+
+Neighbours neighbours_of(const FlatMesh& flat) {
+  Neighbours next(flat.vertices.size());
+  for (const Triangle& t : flat.triangles)
+    for (int k = 0; k < 3; ++k) next[t[k]].push_back(t[(k + 1) % 3]), next[t[(k + 1) % 3]].push_back(t[k]);
+  return next;
+}
+
+std::vector<char> vertices_in(const FlatMesh& flat, const Neighbours& next, const FoldableArea& area, Vec2 from, Vec2 to) {
+  std::vector<char> in(flat.vertices.size(), area.whole ? 1 : 0);
+  if (area.whole) return in;
+  auto crosses_axis = [&](Vec2 p, Vec2 q) {
+    const double d1 = cross(to - from, p - from), d2 = cross(to - from, q - from);
+    const double d3 = cross(q - p, from - p), d4 = cross(q - p, to - p);
+    return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+  };
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t i = 0; i < flat.boundary_count; ++i) {
+    if (!area_holds_ring_vertex(area, i, flat.boundary_count)) continue;
+    in[i] = 1;
+    // The axis's own ends touch both sides: the flood does not start from them.
+    if (area.polygon.empty() && (i == area.ring_begin || i == area.ring_end)) continue;
+    stack.push_back(i);
+  }
+  while (!stack.empty()) {
+    const std::uint32_t v = stack.back();
+    stack.pop_back();
+    for (std::uint32_t w : next[v]) {
+      if (in[w] || crosses_axis(flat.vertices[v], flat.vertices[w])) continue;
+      // Nor does it pass through a vertex on the axis line between its ends.
+      const Vec2 q = flat.vertices[w];
+      if (std::fabs(cross(to - from, q - from)) <= 1e-12 * dot(to - from, to - from) &&
+          dot(q - from, to - from) >= 0 && dot(q - to, from - to) >= 0) {
+        in[w] = 1;
+        continue;
+      }
+      // A ring vertex outside the area's stretch is on the other side.
+      if (w < flat.boundary_count && !area_holds_ring_vertex(area, w, flat.boundary_count)) continue;
+      in[w] = 1;
+      stack.push_back(w);
+    }
+  }
+  return in;
+}
+
+}  // namespace orchid

@@ -1,0 +1,26 @@
+// The side of a fold axis an area lies on, as vertices of a part's level-of-detail mesh
+// (sculpture paper section 6.4: the vertices a fold moves): flooded through the mesh's
+// edges, never across the axis, so that it needs no point in polygon.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "cutout/fold_analysis.h"
+#include "geometry/mesh.h"
+#include "geometry/vec.h"
+
+namespace orchid {
+
+// For each vertex of a mesh, the vertices it shares an edge with (once per triangle).
+using Neighbours = std::vector<std::vector<std::uint32_t>>;
+Neighbours neighbours_of(const FlatMesh& flat);
+
+// Which vertices of `flat` (whose first boundary_count vertices are the ring the area's
+// stretch counts in) `area` holds: flooded from the ring vertices of its stretch of the
+// ring through the edges `next` lists, never across the axis (the segment `from` ->
+// `to`), so it costs O(the area's vertices). Vertices on the axis itself stay put however
+// they are counted. One flag per vertex of `flat`; all of them for a whole area.
+std::vector<char> vertices_in(const FlatMesh& flat, const Neighbours& next, const FoldableArea& area, Vec2 from, Vec2 to);
+
+}  // namespace orchid
