@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(orchid_test_support STATIC support/shapes.cpp support/mesh_checks.cpp)
+add_library(orchid_test_support STATIC support/shapes.cpp support/mesh_checks.cpp support/documents.cpp
+            support/fold_strip.cpp)
 target_include_directories(orchid_test_support PUBLIC support)
 target_link_libraries(orchid_test_support PUBLIC orchid GTest::gtest)
 
@@ -22,7 +23,24 @@ add_executable(orchid_tests
   surface/column_test.cpp
   sculpt/snap_test.cpp
   sculpt/fold_test.cpp
+  sculpt/crease_test.cpp
+  sculpt/part_test.cpp
+  sculpt/mesh_flood_test.cpp
+  sculpt/fold_stretch_test.cpp
+  sculpt/fold_plan_test.cpp
+  sculpt/fold_part_test.cpp
   sculpt/pose_test.cpp
+  sculpt/arrange_test.cpp
+  flower/part_names_test.cpp
+  flower/layers_test.cpp
+  flower/part_limits_test.cpp
+  flower/part_outline_test.cpp
+  flower/new_part_test.cpp
+  flower/cutout_part_test.cpp
+  flower/column_part_test.cpp
+  flower/three_stroke_part_test.cpp
+  flower/profile_part_test.cpp
+  flower/heading_test.cpp
   flower/flower_test.cpp
   export/gltf_writer_test.cpp
   export/pov_writer_test.cpp

@@ -5,38 +5,14 @@
 
 #include <cmath>
 
+#include "fold_strip.h"
+
 namespace orchid {
 namespace {
 
-// A strip across the axis x = 0: points at x = -2 .. 10, the moving side x > 0.
-struct Strip {
-  std::vector<Vec2> flat;
-  std::vector<char> moving;
-  std::vector<Vec3> positions;
-};
-
-Strip strip(int n = 1201) {
-  Strip s;
-  for (int i = 0; i < n; ++i) {
-    const double x = -2 + 12.0 * i / (n - 1);
-    for (double y : {0.0, 1.0}) {
-      s.flat.push_back({x, y});
-      s.moving.push_back(x > 0);
-      s.positions.push_back({x, y, 0});
-    }
-  }
-  return s;
-}
-
-FoldSpec about_y_axis(double degrees, FoldLaw law = FoldLaw::Linear) {
-  FoldSpec f;
-  f.origin = {0, 0};
-  f.direction = {0, 1};
-  f.normal = {1, 0};
-  f.angle = degrees * M_PI / 180;
-  f.law = law;
-  return f;
-}
+using test::about_y_axis;
+using test::Strip;
+using test::strip;
 
 TEST(FoldProfile, DefaultsGiveEquationOneAndRigidityOneIsCardboard) {
   for (double t : {0.0, 0.25, 0.5, 1.0}) {

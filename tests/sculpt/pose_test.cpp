@@ -1,3 +1,4 @@
+// Poses about the head: yaw and pitch, the trackball, the rotate operation, mirror copies.
 #include "sculpt/pose.h"
 
 #include <gtest/gtest.h>
@@ -7,9 +8,8 @@
 #include <array>
 #include <set>
 
-#include "document/read_document.h"
-#include "flower/flower.h"
-#include "flower/layers.h"
+#include "documents.h"
+#include "mesh_checks.h"
 
 namespace orchid {
 namespace {
@@ -65,32 +65,15 @@ TEST(Trackball, TurnsThePointUnderTheDragOntoTheDragsEnd) {
   EXPECT_GT(trackball_rotation({0, 0}, {1e6, 0}, r)({0, 0, 1}).x, 0.999);
 }
 
-std::optional<Flower> build(const std::string& text, Problems& problems) {
-  auto doc = read_document(SourceFile("f.json", text), problems);
-  if (!doc) return std::nullopt;
-  return build_flower(*doc, problems);
-}
-
-const char* kParts = R"({"format": "orchid/1", "head": [1, 2], "components": [
-  {"id": "s", "kind": "sepal", "detail": 1, "outline": [[4, -1], [14, 0], [20, 3], [14, 6], [5, 4]]},
-  {"id": "p", "kind": "petal", "detail": 1, "outline": [[-3, -2], [-16, -3], [-22, 1], [-12, 5], [-2, 1]]},
-  {"id": "lip", "kind": "labellum", "profile": [[-4, -1], [-4, -7], [0, -9], [4, -7], [4, -1]]}],
-  "operations": [)";
-
-std::optional<Flower> with_ops(const std::string& ops, Problems& problems) {
-  return build(std::string(kParts) + ops + "]}", problems);
-}
-
-const Part& part_named(const Flower& f, const std::string& id) {
-  for (const Part& p : f.parts)
-    if (p.id == id) return p;
-  ADD_FAILURE() << "no part " << id;
-  return f.parts.at(0);
-}
+using test::build;
+using test::kParts;
+using test::with_ops;
+using test::part_named;
+using test::sorted_positions;
 
 TEST(Mirror, CopiesThePartAboutTheHeadsVerticalAndKeepsItCounterClockwise) {
   Problems problems;
-  auto f = with_ops(R"({"mirror": {"component": "s", "as": "s2"}}, {"mirror": {"component": "s2", "as": "s3"}})", problems);
+  auto f = with_ops(kParts, R"({"mirror": {"component": "s", "as": "s2"}}, {"mirror": {"component": "s2", "as": "s3"}})", problems);
   ASSERT_TRUE(f) << format_problem(problems.list().at(0));
   const Part &s = part_named(*f, "s"), &s2 = part_named(*f, "s2"), &s3 = part_named(*f, "s3");
   ASSERT_EQ(s2.mesh.positions.size(), s.mesh.positions.size());
@@ -122,18 +105,6 @@ TEST(Mirror, CopiesThePartAboutTheHeadsVerticalAndKeepsItCounterClockwise) {
   EXPECT_EQ(s3.mesh.triangles, s.mesh.triangles);
 }
 
-double heading_of(const Part& part) {  // degrees from +y, counter-clockwise
-  return std::atan2(-part.heading.x, part.heading.y) * 180 / M_PI;
-}
-
-// The parts' positions as the mirror about x = head_x would see them, sorted.
-std::vector<std::array<double, 3>> sorted_positions(const Part& part, double mirror_x = NAN) {
-  std::vector<std::array<double, 3>> out;
-  for (const Vec3& p : part.mesh.positions) out.push_back({std::isnan(mirror_x) ? p.x : 2 * mirror_x - p.x, p.y, p.z});
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 TEST(Mirror, CopiesEveryKindOfSurfaceWithItsFacesStillOutward) {
   Problems problems;
   auto f = build(R"({"format": "orchid/1", "head": [0, 0], "components": [
@@ -147,7 +118,7 @@ TEST(Mirror, CopiesEveryKindOfSurfaceWithItsFacesStillOutward) {
   ASSERT_TRUE(f) << format_problem(problems.list().at(0));
   for (const char* id : {"t", "c", "l"}) {
     const Part &a = part_named(*f, id), &b = part_named(*f, std::string(id) + "2");
-    auto mirrored = sorted_positions(a, f->head.x), got = sorted_positions(b);
+    auto mirrored = sorted_positions(a.mesh, f->head.x), got = sorted_positions(b.mesh);
     ASSERT_EQ(mirrored.size(), got.size()) << id;
     const double dz = got[0][2] - mirrored[0][2];
     for (std::size_t i = 0; i < got.size(); ++i) {
@@ -173,103 +144,61 @@ TEST(Mirror, CopiesEveryKindOfSurfaceWithItsFacesStillOutward) {
   }
 }
 
-TEST(Arrange, PlacesThreeSepalsAndTwoPetalsAtTheirAnglesRoundTheHead) {
+TEST(Mirror, LeavesTheFoldRecordsAndCreasesWithTheOriginal) {
   Problems problems;
-  auto f = with_ops(R"({"arrange": {"sepal": "s", "petal": "p", "sepals": 130, "petals": 75}})", problems);
+  auto f = with_ops(kParts, R"({"crease": {"component": "s", "line": [[12, -5], [12, 9]], "side": [16, 3], "angle": 30}},
+                               {"mirror": {"component": "s", "as": "s2"}})", problems);
   ASSERT_TRUE(f) << format_problem(problems.list().at(0));
-  ASSERT_EQ(f->parts.size(), 6u);
-  EXPECT_NEAR(heading_of(part_named(*f, "s")), 0, 1e-9);
-  EXPECT_NEAR(heading_of(part_named(*f, "s-left")), 130, 1e-9);
-  EXPECT_NEAR(heading_of(part_named(*f, "s-right")), -130, 1e-9);
-  EXPECT_NEAR(heading_of(part_named(*f, "p")), 75, 1e-9);  // drawn on the left, it stays there
-  EXPECT_NEAR(heading_of(part_named(*f, "p-mirror")), -75, 1e-9);
-  // Where the parts are, not only what they say: the dorsal sepal stands above the head,
-  // and each right part is its left one mirrored (less its own plane's offset in z).
-  const Part &dorsal = part_named(*f, "s"), &left = part_named(*f, "s-left"), &right = part_named(*f, "s-right");
-  const Vec2 up = part_direction(dorsal, f->head);
-  EXPECT_NEAR(up.x, 0, 1e-9);
-  EXPECT_GT(up.y, 5);
-  auto mirrored = sorted_positions(left, f->head.x), got = sorted_positions(right);
-  ASSERT_EQ(mirrored.size(), got.size());
-  const double dz = got[0][2] - mirrored[0][2];
-  EXPECT_GT(dz, 0);
-  for (std::size_t i = 0; i < got.size(); ++i) {
-    EXPECT_NEAR(got[i][0], mirrored[i][0], 1e-9);
-    EXPECT_NEAR(got[i][1], mirrored[i][1], 1e-9);
-    EXPECT_NEAR(got[i][2] - mirrored[i][2], dz, 1e-12);
-  }
-  EXPECT_EQ(part_named(*f, "s-left").kind, ComponentKind::Sepal);
-  EXPECT_EQ(part_named(*f, "p-mirror").layer, part_named(*f, "p").layer);
+  const Part &s = part_named(*f, "s"), &s2 = part_named(*f, "s2");
+  EXPECT_EQ(s.creases.size(), 1u);
+  EXPECT_EQ(s.folds.size(), 1u);
+  EXPECT_TRUE(s2.creases.empty());
+  EXPECT_TRUE(s2.folds.empty());
+  EXPECT_EQ(fold_sites(s2).axes.size(), s2.analysis.axes.size());
+  EXPECT_EQ(fold_sites(s).axes.size(), s.analysis.axes.size() + 1);
 }
 
-TEST(Arrange, KeepsAPetalDrawnOnTheRightOnTheRightAndPointsASepalsAxisUp) {
-  // An asymmetric three-stroke sepal drawn pointing right, a petal drawn on the right.
+TEST(RequestedRotation, TakesTheTrackballOnABallAsLargeAsThePartsReach) {
   Problems problems;
-  auto f = build(R"({"format": "orchid/1", "head": [0, 0], "components": [
-    {"id": "s", "kind": "sepal", "axis": [[3, 0], [30, 0]], "left": [[3, 0], [12, 12], [30, 0]],
-     "right": [[3, 0], [12, -3], [30, 0]]},
-    {"id": "p", "kind": "petal", "outline": [[3, -2], [16, -3], [22, 1], [12, 5], [2, 1]]}],
-    "operations": [{"arrange": {"sepal": "s", "petal": "p"}}]})", problems);
-  ASSERT_TRUE(f) << format_problem(problems.list().at(0));
-  EXPECT_NEAR(heading_of(part_named(*f, "p")), -80, 1e-9);
-  EXPECT_NEAR(heading_of(part_named(*f, "p-mirror")), 80, 1e-9);
-  // The axis's tip (ring vertex `resolution` of a three-stroke layout) is straight above
-  // the head, though the sheet's mean is not.
-  const Part& s = part_named(*f, "s");
-  const Vec3 tip = s.mesh.positions[30];
-  EXPECT_NEAR(tip.x, 0, 1e-9);
-  EXPECT_NEAR(tip.y, 27, 1e-9);  // snapped: the axis's base on the head
-  EXPECT_GT(std::fabs(part_direction(s, f->head).x), 1);
+  auto doc = test::read(std::string(kParts) + R"({"rotate": {"component": "s", "trackball": {"from": [1, 2], "to": [6, 2]}}},
+    {"rotate": {"component": "s", "yaw": 90}}]})", problems);
+  ASSERT_TRUE(doc);
+  Part part;
+  part.mesh.positions = {{1, 12, 0}, {1, 2, 0}};  // a reach of 10 from the head (1, 2)
+  const auto ball = requested_rotation(doc->operations[0], std::get<RotateOp>(doc->operations[0].action), part, {1, 2},
+                                       problems);
+  ASSERT_TRUE(ball);
+  expect_near((*ball)({0, 0, 1}), trackball_rotation({0, 0}, {5, 0}, 10)({0, 0, 1}));
+  // A yaw needs no direction; a pitch does, and is refused at the operation without one.
+  EXPECT_TRUE(requested_rotation(doc->operations[1], RotateOp{90, 0, {}}, part, {1, 2}, problems));
+  EXPECT_FALSE(requested_rotation(doc->operations[1], RotateOp{0, 10, {}}, part, {1, 2}, problems));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems.list()[0].message.find("no direction to tip it in"), std::string::npos);
 }
 
 TEST(Rotate, PitchesAddUpAndNeedADirection) {
   Problems problems;
-  auto twice = with_ops(R"({"rotate": {"component": "s", "pitch": 100}}, {"rotate": {"component": "s", "pitch": 30}})", problems);
-  auto once = with_ops(R"({"rotate": {"component": "s", "pitch": 130}})", problems);
+  auto twice = with_ops(kParts, R"({"rotate": {"component": "s", "pitch": 100}}, {"rotate": {"component": "s", "pitch": 30}})", problems);
+  auto once = with_ops(kParts, R"({"rotate": {"component": "s", "pitch": 130}})", problems);
   ASSERT_TRUE(twice && once);
   const Part &a = part_named(*twice, "s"), &b = part_named(*once, "s");
   for (std::size_t i = 0; i < a.mesh.positions.size(); ++i)
     EXPECT_NEAR(length(a.mesh.positions[i] - b.mesh.positions[i]), 0, 1e-9);
   // A square centred on the head has no direction to pitch in, however it is rounded.
   Problems centred;
-  auto doc = read_document(SourceFile("f.json", R"({"format": "orchid/1", "head": [0, 0], "components": [
+  auto doc = test::read(R"({"format": "orchid/1", "head": [0, 0], "components": [
     {"id": "q", "kind": "cutout", "outline": [[-1, -1], [1, -1], [1.0001, 1], [-1, 1]]}],
-    "operations": [{"rotate": {"component": "q", "pitch": 60}}]})"), centred);
+    "operations": [{"rotate": {"component": "q", "pitch": 60}}]})", centred);
   ASSERT_TRUE(doc);
   EXPECT_FALSE(build_flower(*doc, centred));
   ASSERT_EQ(centred.size(), 1u);
   EXPECT_NE(centred.list()[0].message.find("centred on the head"), std::string::npos);
 }
 
-TEST(Layers, GiveEveryPartItsOwnPlaneInLayerOrder) {
-  // Onion skin with no z-fighting: sepals behind petals behind the labellum, and within
-  // a layer (the copies too) each part a fraction of the gap in front of the last.
-  Problems problems;
-  auto f = with_ops(R"({"arrange": {"sepal": "s", "petal": "p"}})", problems);
-  ASSERT_TRUE(f);
-  std::vector<std::pair<int, double>> planes;  // layer, the plane of a flat part
-  for (const Part& part : f->parts) {
-    if (part.surface != SurfaceKind::Cutout) continue;
-    const double z = part.mesh.positions[0].z;
-    for (const Vec3& p : part.mesh.positions) EXPECT_EQ(p.z, z);
-    planes.push_back({part.layer, z});
-  }
-  ASSERT_EQ(planes.size(), 5u);
-  const double gap = kLayerGapMetres / metres_per_unit(f->units);
-  for (std::size_t i = 0; i < planes.size(); ++i)
-    for (std::size_t j = 0; j < planes.size(); ++j) {
-      if (i == j) continue;
-      EXPECT_GE(std::fabs(planes[i].second - planes[j].second), gap / 4 - 1e-12);
-      if (planes[i].first < planes[j].first) {
-        EXPECT_LT(planes[i].second, planes[j].second);
-      }
-    }
-}
-
 TEST(Rotate, TurnsAPartAboutTheHeadAndLeavesTheOthers) {
   Problems problems;
-  auto still = with_ops("", problems);
-  auto turned = with_ops(R"({"rotate": {"component": "s", "yaw": 30, "pitch": 40}})", problems);
+  auto still = with_ops(kParts, "", problems);
+  auto turned = with_ops(kParts, R"({"rotate": {"component": "s", "yaw": 30, "pitch": 40}})", problems);
   ASSERT_TRUE(still && turned);
   const Part &a = part_named(*still, "s"), &b = part_named(*turned, "s");
   const Vec3 head{1, 2, 0};
@@ -281,46 +210,11 @@ TEST(Rotate, TurnsAPartAboutTheHeadAndLeavesTheOthers) {
   EXPECT_GT(tip, 5);  // tipped toward the viewer
   EXPECT_EQ(part_named(*turned, "p").mesh.positions, part_named(*still, "p").mesh.positions);
   // A trackball drag from the tip toward the head tips it toward the viewer too.
-  auto dragged = with_ops(R"({"rotate": {"component": "s", "trackball": {"from": [20, 3], "to": [12, 3]}}})", problems);
+  auto dragged = with_ops(kParts, R"({"rotate": {"component": "s", "trackball": {"from": [20, 3], "to": [12, 3]}}})", problems);
   ASSERT_TRUE(dragged);
   double dragged_tip = 0;
   for (const Vec3& p : part_named(*dragged, "s").mesh.positions) dragged_tip = std::max(dragged_tip, p.z);
   EXPECT_GT(dragged_tip, 5);
-}
-
-std::string only(const std::string& ops) {
-  Problems problems;
-  EXPECT_FALSE(with_ops(ops, problems).has_value());
-  EXPECT_EQ(problems.size(), 1u);
-  return problems.empty() ? "" : format_problem(problems.list()[0]);
-}
-
-TEST(Poses, ReportWhatCannotBeDoneWhereItIsAsked) {
-  EXPECT_NE(only(R"({"mirror": {"component": "s", "as": "p"}})").find("already a component 'p'"), std::string::npos);
-  EXPECT_NE(only(R"({"mirror": {"component": "s", "as": "t"}}, {"fold": {"component": "t", "at": [10, 2], "angle": 9}})")
-                .find("'t' is a copy of 's'"),
-            std::string::npos);
-  EXPECT_NE(only(R"({"mirror": {"component": "s", "as": "t"}}, {"fold": {"component": "s", "at": [10, 2], "angle": 9}})")
-                .find("list its folds and creases before"),
-            std::string::npos);
-  EXPECT_NE(only(R"({"rotate": {"component": "u", "yaw": 9}})").find("no component 'u'"), std::string::npos);
-  EXPECT_NE(only(R"({"arrange": {"sepal": "s", "petal": "q"}})").find("no component 'q'"), std::string::npos);
-  EXPECT_NE(only(R"({"arrange": {"sepal": "s", "petal": "s"}})").find("two different parts"), std::string::npos);
-  EXPECT_NE(only(R"({"mirror": {"component": "p", "as": "s-right"}}, {"arrange": {"sepal": "s", "petal": "p"}})")
-                .find("an arrange names its copies 's-left', 's-right' and 'p-mirror', but there is already"),
-            std::string::npos);
-  const std::string long_id(63, 'x');
-  EXPECT_NE(only(R"({"mirror": {"component": "p", "as": ")" + long_id + R"("}}, {"arrange": {"sepal": "s", "petal": ")" +
-                 long_id + R"("}})")
-                .find("longer than an id may be"),
-            std::string::npos);
-  // Names a copy makes can be used after it, not before.
-  Problems problems;
-  EXPECT_TRUE(with_ops(R"({"mirror": {"component": "lip", "as": "lip2"}}, {"rotate": {"component": "lip2", "yaw": 5}})",
-                       problems));
-  EXPECT_NE(only(R"({"rotate": {"component": "lip2", "yaw": 5}}, {"mirror": {"component": "lip", "as": "lip2"}})")
-                .find("no component 'lip2'"),
-            std::string::npos);
 }
 
 }  // namespace

@@ -62,4 +62,11 @@ double min_angle_degrees(const FlatMesh& mesh) {
   return ::testing::AssertionSuccess();
 }
 
+std::vector<std::array<double, 3>> sorted_positions(const Mesh3& mesh, double mirror_x) {
+  std::vector<std::array<double, 3>> out;
+  for (const Vec3& p : mesh.positions) out.push_back({std::isnan(mirror_x) ? p.x : 2 * mirror_x - p.x, p.y, p.z});
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 }  // namespace orchid::test

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <vector>
 
 #include "geometry/mesh.h"
@@ -18,5 +20,9 @@ double total_area(const FlatMesh& mesh);
 
 // The smallest interior angle of any triangle, in degrees.
 double min_angle_degrees(const FlatMesh& mesh);
+
+// The mesh's positions, sorted: as they are, or as the mirror about the vertical line
+// x = mirror_x sees them.
+std::vector<std::array<double, 3>> sorted_positions(const Mesh3& mesh, double mirror_x = NAN);
 
 }  // namespace orchid::test
