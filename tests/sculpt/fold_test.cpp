@@ -5,38 +5,14 @@
 
 #include <cmath>
 
+#include "fold_strip.h"
+
 namespace orchid {
 namespace {
 
-// A strip across the axis x = 0: points at x = -2 .. 10, the moving side x > 0.
-struct Strip {
-  std::vector<Vec2> flat;
-  std::vector<char> moving;
-  std::vector<Vec3> positions;
-};
-
-Strip strip(int n = 1201) {
-  Strip s;
-  for (int i = 0; i < n; ++i) {
-    const double x = -2 + 12.0 * i / (n - 1);
-    for (double y : {0.0, 1.0}) {
-      s.flat.push_back({x, y});
-      s.moving.push_back(x > 0);
-      s.positions.push_back({x, y, 0});
-    }
-  }
-  return s;
-}
-
-FoldSpec about_y_axis(double degrees, FoldLaw law = FoldLaw::Linear) {
-  FoldSpec f;
-  f.origin = {0, 0};
-  f.direction = {0, 1};
-  f.normal = {1, 0};
-  f.angle = degrees * M_PI / 180;
-  f.law = law;
-  return f;
-}
+using test::about_y_axis;
+using test::Strip;
+using test::strip;
 
 TEST(FoldProfile, DefaultsGiveEquationOneAndRigidityOneIsCardboard) {
   for (double t : {0.0, 0.25, 0.5, 1.0}) {
@@ -138,8 +114,10 @@ TEST(AngleFromDrag, MakesThePickedPointLookDraggedInTheFrontView) {
   const FoldSpec f = about_y_axis(0);
   const Vec2 at{8, 0.5}, drag{-3, 0.7};  // toward the axis by 3 (the 0.7 along it is ignored)
   FoldSpec g = f;
-  g.angle = angle_from_drag(f, at, drag, 10);
-  ASSERT_GT(g.angle, 0);
+  const std::optional<double> angle = angle_from_drag(f, at, drag, 10);
+  ASSERT_TRUE(angle);
+  ASSERT_GT(*angle, 0);
+  g.angle = *angle;
   std::vector<Vec2> one{at};
   std::vector<char> moves{1};
   std::vector<Vec3> pos{{at.x, at.y, 0}};
@@ -147,7 +125,7 @@ TEST(AngleFromDrag, MakesThePickedPointLookDraggedInTheFrontView) {
   s.flat.push_back(at), s.moving.push_back(1), s.positions.push_back({at.x, at.y, 0});
   apply_fold(g, s.flat, s.moving, s.positions);
   EXPECT_NEAR(s.positions.back().x, 5.0, 1e-9);
-  EXPECT_LT(angle_from_drag(f, at, {1, 0}, 10), 0);  // away from the axis: no fold shows that
+  EXPECT_FALSE(angle_from_drag(f, at, {1, 0}, 10));  // away from the axis: no fold shows that
 }
 
 TEST(AngleFromDrag, HoldsForTheIsometricLawAndAnArcToo) {
@@ -156,8 +134,10 @@ TEST(AngleFromDrag, HoldsForTheIsometricLawAndAnArcToo) {
     FoldSpec f = about_y_axis(0, FoldLaw::Isometric);
     f.arc = arc;
     const Vec2 at{8, 0.5};
-    f.angle = angle_from_drag(f, at, {-3, 0}, 10);
-    ASSERT_GT(f.angle, 0);
+    const std::optional<double> angle = angle_from_drag(f, at, {-3, 0}, 10);
+    ASSERT_TRUE(angle);
+    ASSERT_GT(*angle, 0);
+    f.angle = *angle;
     s.flat.push_back(at), s.moving.push_back(1), s.positions.push_back({at.x, at.y, 0});
     apply_fold(f, s.flat, s.moving, s.positions);
     EXPECT_NEAR(s.positions.back().x, 5.0, 1e-6) << arc;
