@@ -34,9 +34,8 @@ std::vector<Vec2> area_perimeter(const FoldAnalysis& analysis, const FoldableAre
   return area_perimeter(analysis.mesh.vertices, area);
 }
 
-int pick_area(const FoldAnalysis& analysis, Vec2 p) {
-  const std::optional<std::size_t> picked = pick_area(analysis.mesh, analysis.areas, p);
-  return picked ? static_cast<int>(*picked) : -1;
+std::optional<std::size_t> pick_area(const FoldAnalysis& analysis, Vec2 p) {
+  return pick_area(analysis.mesh, analysis.areas, p);
 }
 
 }  // namespace orchid

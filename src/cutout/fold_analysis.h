@@ -12,6 +12,8 @@
 //   foldable_areas    the sides of each axis, nested, and the pick under a point (Fig. 11 e)
 #pragma once
 
+#include <optional>
+
 #include <vector>
 
 #include "cutout/fallback_axes.h"
@@ -39,9 +41,9 @@ std::vector<Vec2> area_perimeter(const FoldAnalysis& analysis, const FoldableAre
 // its one area.
 FoldAnalysis analyze_folds(const std::vector<Vec2>& ring, Vec2 head);
 
-// The smallest foldable area of the analysis whose perimeter contains p (the paper's
-// smallest-on-top pick; creases' pieces are not picked), or -1 if p is in none
-// (foldable_areas.h's pick_area says which as an optional).
-int pick_area(const FoldAnalysis& analysis, Vec2 p);
+// The index of the smallest foldable area of the analysis whose perimeter contains p
+// (the paper's smallest-on-top pick; creases' pieces are not picked); nullopt if p is in
+// none.
+std::optional<std::size_t> pick_area(const FoldAnalysis& analysis, Vec2 p);
 
 }  // namespace orchid

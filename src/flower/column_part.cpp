@@ -1,11 +1,12 @@
 // A column part: a body inflated from the prepared outline.
 #include "flower/column_part.h"
 
-#include "cutout/fold_analysis.h"
+#include "cutout/teddy_pruning.h"
 #include "flower/new_part.h"
 #include "flower/part_outline.h"
 #include "sculpt/snap.h"
 #include "surface/column.h"
+#include "surface/column_layout.h"
 
 namespace orchid {
 
@@ -20,7 +21,7 @@ std::optional<Part> build_column_part(const Document& doc, const Component& c, c
     return std::nullopt;
   }
   Part part = new_part(c, SurfaceKind::Inflated);
-  part.mesh = build_column(column_layout(outline->ring, outline->spacing), analyze_folds(outline->ring, doc.head), plane_z);
+  part.mesh = build_column(column_layout(outline->ring, outline->spacing), teddy_triangulation(outline->ring), plane_z);
   if (c.snap) snap_to_head(part.mesh, outline->ring, doc.head);
   return part;
 }

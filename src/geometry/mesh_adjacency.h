@@ -1,7 +1,7 @@
 // Adjacency of a triangle list: the vertices next to each vertex, and the triangle across
-// each edge. The one place these are built: for the fold analysis's triangle dual, and
-// the column's chordal axis and smoothing (the folds' flood through a part, in
-// flower.cpp's neighbours_of, builds the same vertex lists in the same order).
+// each edge. The one place these are built: for the fold analysis's triangle dual, the
+// column's chordal axis and smoothing, and the folds' flood through a part
+// (sculpt/mesh_flood.h).
 #pragma once
 
 #include <array>

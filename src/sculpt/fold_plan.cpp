@@ -22,12 +22,12 @@ std::optional<int> picked_area(const Operation& op, const FoldOp& fold, const Pa
     op.problem(problems, fold.at_offset, std::string("\"at\" ") + where + " is outside the outline of '" + part.id + "'");
     return std::nullopt;
   }
-  const int area = pick_area(part.analysis, fold.at);
-  if (area < 0) {
+  const std::optional<std::size_t> area = pick_area(part.analysis, fold.at);
+  if (!area) {
     op.problem(problems, fold.at_offset, "no foldable area holds \"at\" (it is on an axis)");
     return std::nullopt;
   }
-  return area;
+  return static_cast<int>(*area);
 }
 
 // The fold about `axis` of the area whose polygon is `perimeter`, with the operation's
@@ -92,7 +92,7 @@ int depth_of(const std::vector<FoldableArea>& areas, std::size_t index, std::siz
 
 // The fold of sites.areas[area_index] that `shaping` asks for.
 std::optional<PlannedFold> plan_fold(const ShapingOp& shaping, int area_index, const FoldSites& sites, const Part& part,
-                                     const Neighbours& next, double plane_z, Problems& problems) {
+                                     const VertexNeighbours& next, double plane_z, Problems& problems) {
   const Operation& op = *shaping.op;
   const FoldableArea& area = sites.areas[static_cast<std::size_t>(area_index)];
   const FoldAxis& axis = sites.axes[static_cast<std::size_t>(area.axis)];
@@ -116,7 +116,7 @@ std::optional<FoldPlan> plan_folds(const std::vector<ShapingOp>& ops, const Part
                                    Problems& problems) {
   FoldPlan plan;
   FoldSites sites(part.analysis);  // and the creases' as they are made
-  const Neighbours next = neighbours_of(part.flat);  // once for all the part's folds
+  const VertexNeighbours next = vertex_neighbours(part.flat.triangles, part.flat.vertices.size());  // once for all the part's folds
   bool ok = true;
   for (const ShapingOp& shaping : ops) {
     const Operation& op = *shaping.op;

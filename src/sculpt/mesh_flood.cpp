@@ -5,14 +5,7 @@
 
 namespace orchid {
 
-Neighbours neighbours_of(const FlatMesh& flat) {
-  Neighbours next(flat.vertices.size());
-  for (const Triangle& t : flat.triangles)
-    for (int k = 0; k < 3; ++k) next[t[k]].push_back(t[(k + 1) % 3]), next[t[(k + 1) % 3]].push_back(t[k]);
-  return next;
-}
-
-std::vector<char> vertices_in(const FlatMesh& flat, const Neighbours& next, const FoldableArea& area, Vec2 from, Vec2 to) {
+std::vector<char> vertices_in(const FlatMesh& flat, const VertexNeighbours& next, const FoldableArea& area, Vec2 from, Vec2 to) {
   std::vector<char> in(flat.vertices.size(), area.whole ? 1 : 0);
   if (area.whole) return in;
   auto crosses_axis = [&](Vec2 p, Vec2 q) {

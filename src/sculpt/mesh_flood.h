@@ -8,19 +8,16 @@
 
 #include "cutout/fold_analysis.h"
 #include "geometry/mesh.h"
+#include "geometry/mesh_adjacency.h"
 #include "geometry/vec.h"
 
 namespace orchid {
 
-// For each vertex of a mesh, the vertices it shares an edge with (once per triangle).
-using Neighbours = std::vector<std::vector<std::uint32_t>>;
-Neighbours neighbours_of(const FlatMesh& flat);
-
 // Which vertices of `flat` (whose first boundary_count vertices are the ring the area's
 // stretch counts in) `area` holds: flooded from the ring vertices of its stretch of the
-// ring through the edges `next` lists, never across the axis (the segment `from` ->
+// ring through the edges `next` lists (geometry/mesh_adjacency.h's vertex_neighbours), never across the axis (the segment `from` ->
 // `to`), so it costs O(the area's vertices). Vertices on the axis itself stay put however
 // they are counted. One flag per vertex of `flat`; all of them for a whole area.
-std::vector<char> vertices_in(const FlatMesh& flat, const Neighbours& next, const FoldableArea& area, Vec2 from, Vec2 to);
+std::vector<char> vertices_in(const FlatMesh& flat, const VertexNeighbours& next, const FoldableArea& area, Vec2 from, Vec2 to);
 
 }  // namespace orchid

@@ -10,9 +10,6 @@
 
 #include "cutout/teddy_pruning.h"
 #include "geometry/mesh.h"
-// The layout build_column inflates best, for the column's users (the flower builds
-// the one from the other).
-#include "surface/column_layout.h"
 
 namespace orchid {
 

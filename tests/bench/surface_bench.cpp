@@ -5,10 +5,11 @@
 #include <cmath>
 #include <variant>
 
-#include "cutout/fold_analysis.h"
+#include "cutout/teddy_pruning.h"
 #include "preprocess/outline.h"
 #include "surface/bspline.h"
 #include "surface/column.h"
+#include "surface/column_layout.h"
 
 namespace orchid {
 namespace {
@@ -40,7 +41,7 @@ void BM_BuildColumn(benchmark::State& state) {
   const PreparedOutline outline = std::get<PreparedOutline>(prepare_outline(disc, spacing));
   std::size_t vertices = 0;
   for (auto _ : state) {
-    const Mesh3 body = build_column(column_layout(outline.ring, outline.spacing), analyze_folds(outline.ring, {0, 0}), 0);
+    const Mesh3 body = build_column(column_layout(outline.ring, outline.spacing), teddy_triangulation(outline.ring), 0);
     vertices = body.positions.size();
     benchmark::DoNotOptimize(body);
   }

@@ -55,12 +55,12 @@ TEST(AnalyzeFolds, GivesAnOutlineWithNoConcavityTheDefaultAxisAndTheWholePart) {
   EXPECT_EQ(a.areas[0].triangles, a.mesh.triangles.size());
 }
 
-TEST(PickArea, OfAnAnalysisSaysMinusOneWhereNoAreaHoldsThePoint) {
+TEST(PickArea, OfAnAnalysisIsEmptyWhereNoAreaHoldsThePoint) {
   const FoldAnalysis a = test::analyze(test::trefoil(), 1.0);
-  EXPECT_EQ(pick_area(a, {100, 100}), -1);
+  EXPECT_FALSE(pick_area(a, {100, 100}).has_value());
   const auto picked = pick_area(a.mesh, a.areas, {17, 0});
   ASSERT_TRUE(picked.has_value());
-  EXPECT_EQ(pick_area(a, {17, 0}), static_cast<int>(*picked));
+  EXPECT_EQ(pick_area(a, {17, 0}), picked);
 }
 
 TEST(AreaPerimeter, OfAnAnalysisIsOverItsRing) {

@@ -22,7 +22,7 @@ Part lobes() {
 TEST(VerticesIn, NeverCrossTheAxisAndTheTwoSidesCoverTheMesh) {
   const Part part = lobes();
   const FlatMesh& flat = part.flat;
-  const Neighbours next = neighbours_of(flat);
+  const VertexNeighbours next = vertex_neighbours(flat.triangles, flat.vertices.size());
   std::size_t sides = 0;
   for (std::size_t a = 0; a < part.analysis.axes.size(); ++a) {
     const FoldAxis& axis = part.analysis.axes[a];
@@ -53,7 +53,7 @@ TEST(VerticesIn, HoldsEveryVertexForTheWholePart) {
   const Part part = lobes();
   FoldableArea whole;
   whole.whole = true;
-  const std::vector<char> in = vertices_in(part.flat, neighbours_of(part.flat), whole, {0, 0}, {1, 0});
+  const std::vector<char> in = vertices_in(part.flat, vertex_neighbours(part.flat.triangles, part.flat.vertices.size()), whole, {0, 0}, {1, 0});
   EXPECT_EQ(in.size(), part.flat.vertices.size());
   EXPECT_TRUE(std::all_of(in.begin(), in.end(), [](char c) { return c; }));
 }
@@ -63,7 +63,7 @@ TEST(NeighboursOf, ListsEachEdgeBothWays) {
   square.vertices = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   square.triangles = {{0, 1, 2}, {0, 2, 3}};
   square.boundary_count = 4;
-  const Neighbours next = neighbours_of(square);
+  const VertexNeighbours next = vertex_neighbours(square.triangles, square.vertices.size());
   EXPECT_EQ(std::set<std::uint32_t>(next[0].begin(), next[0].end()), (std::set<std::uint32_t>{1, 2, 3}));
   EXPECT_EQ(std::set<std::uint32_t>(next[1].begin(), next[1].end()), (std::set<std::uint32_t>{0, 2}));
   EXPECT_EQ(next[2].size(), 4u);  // the diagonal once per triangle

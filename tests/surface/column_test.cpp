@@ -1,4 +1,5 @@
 #include "surface/column.h"
+#include "surface/column_layout.h"
 
 #include <gtest/gtest.h>
 
