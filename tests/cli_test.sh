@@ -71,24 +71,28 @@ expect_exit "analyze - writes JSON to standard output" 0 "$orchidc" analyze "$sa
 cmp -s "$tmp/out" "$tmp/an.json" && ok "the same JSON as the file" || bad "analyze - differs from the .json"
 expect_exit "analyze refuses other formats" 64 "$orchidc" analyze "$sample" -o "$tmp/an.png"
 
+# differs WHAT OUT REF COMMAND...: OUT is not REF, which COMMAND (a reference build) makes.
+# The reference build must succeed, or a missing file would pass for a difference.
+differs() {
+  local what=$1 out=$2 ref=$3
+  shift 3
+  if "$@" >"$tmp/out" 2>"$tmp/err"; then
+    cmp -s "$out" "$ref" && bad "$what: the output is the reference's" || ok "$what"
+  else
+    bad "$what: the reference build failed (exit $?): $(cat "$tmp/err")"
+  fi
+}
+
 trefoil=$root/samples/cutouts/trefoil.json ops=$root/samples/folded/trefoil.ops.json
 expect_exit "build --ops applies an operations file" 0 "$orchidc" build "$trefoil" --ops "$ops" -o "$tmp/tf.glb"
-# The reference builds must succeed, or a missing file would pass for a difference.
-if "$orchidc" build "$trefoil" -o "$tmp/flat.glb" >"$tmp/out" 2>"$tmp/err"; then
-  cmp -s "$tmp/tf.glb" "$tmp/flat.glb" && bad "--ops changed nothing" || ok "--ops folds the part"
-else
-  bad "--ops folds the part: the reference build without --ops failed (exit $?): $(cat "$tmp/err")"
-fi
+differs "--ops folds the part" "$tmp/tf.glb" "$tmp/flat.glb" "$orchidc" build "$trefoil" -o "$tmp/flat.glb"
 expect_exit "an operations file with a bad fold is bad data" 65 "$orchidc" check "$trefoil" --ops "$root/tests/data/bad/fold-outside.ops.json"
 grep -q "fold-outside.ops.json:[0-9]*:[0-9]*: error: component 'trefoil'" "$tmp/err" && ok "the error is placed in the operations file" || bad "ops error: $(cat "$tmp/err")"
 # Poses in an operations file, on copies the document's arrange made.
 phal=$root/samples/phalaenopsis.json
 expect_exit "an operations file poses the document's copies" 0 "$orchidc" build "$phal" --ops "$root/samples/phalaenopsis.ops.json" -o "$tmp/posed.glb"
-if "$orchidc" build "$phal" -o "$tmp/unposed.glb" >"$tmp/out" 2>"$tmp/err"; then
-  cmp -s "$tmp/posed.glb" "$tmp/unposed.glb" && bad "the operations file's poses changed nothing" || ok "the operations file's poses move the parts"
-else
-  bad "the operations file's poses move the parts: the reference build failed (exit $?): $(cat "$tmp/err")"
-fi
+differs "the operations file's poses move the parts" "$tmp/posed.glb" "$tmp/unposed.glb" \
+  "$orchidc" build "$phal" -o "$tmp/unposed.glb"
 expect_exit "an operations file folding a part the document copied is bad data" 65 "$orchidc" check "$phal" --ops "$root/tests/data/bad/fold-copied.ops.json"
 grep -q "fold-copied.ops.json:2:[0-9]*: error: component 'petal': 'petal' was copied by an earlier mirror or arrange" "$tmp/err" \
   && ok "the fold of a copied part is placed in the operations file" || bad "ops error: $(cat "$tmp/err")"
