@@ -30,7 +30,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 set(ORCHID_GENERATED ${CMAKE_BINARY_DIR}/generated)
-configure_file(src/version.h.in ${ORCHID_GENERATED}/version.h @ONLY)
+configure_file(src/version.h.in ${ORCHID_GENERATED}/version/version.h @ONLY)
 
 add_subdirectory(src)
 
@@ -43,7 +43,9 @@ add_executable(orchidc
   cli/analyze.cpp
   cli/compare.cpp
   cli/schema.cpp
-  cli/load.cpp
+  cli/load_flower.cpp
+  cli/outputs.cpp
+  cli/render_png.cpp
 )
 target_link_libraries(orchidc PRIVATE orchid CLI11::CLI11)
 

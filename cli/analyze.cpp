@@ -4,10 +4,11 @@
 #include <vector>
 
 #include "commands.h"
-#include "exit_codes.h"
 #include "export/analysis_writer.h"
 #include "export/output_file.h"
-#include "load.h"
+#include "load_flower.h"
+#include "outputs.h"
+#include "report.h"
 
 namespace orchid::cli {
 int run_analyze(const AnalyzeArgs& args) {

@@ -5,12 +5,14 @@
 #include <vector>
 
 #include "commands.h"
-#include "exit_codes.h"
 #include "export/gltf_writer.h"
 #include "export/output_file.h"
 #include "export/pov_writer.h"
-#include "load.h"
+#include "load_flower.h"
+#include "outputs.h"
 #include "render/povray.h"
+#include "render_png.h"
+#include "report.h"
 
 namespace orchid::cli {
 namespace {

@@ -2,8 +2,8 @@
 #include <cstdio>
 
 #include "commands.h"
-#include "exit_codes.h"
-#include "load.h"
+#include "load_flower.h"
+#include "report.h"
 
 namespace orchid::cli {
 
@@ -11,7 +11,7 @@ int run_check(const CheckArgs& args) {
   Problems problems;
   auto flower = load_flower(args.document, args.ops, problems);
   const int code = report(problems);
-  if (code == kOk)
+  if (code == kOk && flower)
     std::printf("%s: ok (%zu component%s)\n", args.document.c_str(), flower->parts.size(),
                 flower->parts.size() == 1 ? "" : "s");
   return code;

@@ -11,10 +11,10 @@
 
 #include "commands.h"
 #include "compare/mesh_compare.h"
-#include "exit_codes.h"
 #include "export/output_file.h"
 #include "imaging/imaging.h"
-#include "load.h"
+#include "outputs.h"
+#include "report.h"
 
 namespace orchid::cli {
 namespace {

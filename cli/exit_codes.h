@@ -1,8 +1,6 @@
 // Exit codes of DESIGN.md section 5 (the BSD sysexits values).
 #pragma once
 
-#include "base/problems.h"
-
 namespace orchid::cli {
 
 enum ExitCode : int {
@@ -16,9 +14,5 @@ enum ExitCode : int {
   kCannotCreate = 73, // an output cannot be created
   kIoError = 74,      // I/O error while reading or writing
 };
-
-// Prints every problem to stderr, one per line, and returns the exit code of the most
-// serious one.
-int report(const Problems& problems);
 
 }  // namespace orchid::cli

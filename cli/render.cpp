@@ -5,10 +5,12 @@
 #include <string>
 
 #include "commands.h"
-#include "exit_codes.h"
 #include "export/output_file.h"
 #include "export/pov_writer.h"
-#include "load.h"
+#include "load_flower.h"
+#include "outputs.h"
+#include "render_png.h"
+#include "report.h"
 
 namespace orchid::cli {
 namespace {

@@ -1,8 +1,9 @@
+// Problems printed for a person, and mapped to the exit codes of DESIGN.md section 5.
 #include <algorithm>
 #include <cstdio>
 #include <tuple>
 
-#include "exit_codes.h"
+#include "report.h"
 
 namespace orchid::cli {
 

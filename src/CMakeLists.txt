@@ -17,7 +17,7 @@ endfunction()
 
 # Problems with a place, source files, the version: what every stage may report with.
 orchid_stage(base SOURCES base/source_file.cpp base/problems.cpp)
-target_include_directories(orchid_base PUBLIC ${ORCHID_GENERATED})  # version.h
+target_include_directories(orchid_base PUBLIC ${ORCHID_GENERATED}/version)  # version.h
 
 orchid_stage(geometry SOURCES
   geometry/polyline.cpp
@@ -35,9 +35,9 @@ target_compile_options(orchid_cgal PRIVATE -frounding-math)
 
 # The JSON Schema is a file of its own (readable, diffable) embedded at build time.
 add_custom_command(
-  OUTPUT ${ORCHID_GENERATED}/schema_text.inc
+  OUTPUT ${ORCHID_GENERATED}/schema/schema_text.inc
   COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_SOURCE_DIR}/src/document/schema.json
-          -DOUT=${ORCHID_GENERATED}/schema_text.inc -P ${CMAKE_SOURCE_DIR}/scripts/embed.cmake
+          -DOUT=${ORCHID_GENERATED}/schema/schema_text.inc -P ${CMAKE_SOURCE_DIR}/scripts/embed.cmake
   DEPENDS ${CMAKE_SOURCE_DIR}/src/document/schema.json ${CMAKE_SOURCE_DIR}/scripts/embed.cmake
   COMMENT "Embedding the JSON Schema")
 orchid_stage(document SOURCES
@@ -51,9 +51,9 @@ orchid_stage(document SOURCES
   document/read_operation.cpp
   document/read_document.cpp
   document/schema.cpp
-  ${ORCHID_GENERATED}/schema_text.inc
+  ${ORCHID_GENERATED}/schema/schema_text.inc
   DEPENDS base geometry)
-target_include_directories(orchid_document PRIVATE ${ORCHID_GENERATED})  # schema_text.inc
+target_include_directories(orchid_document PRIVATE ${ORCHID_GENERATED}/schema)  # schema_text.inc
 target_link_libraries(orchid_document PRIVATE nlohmann_json::nlohmann_json)  # json_tree.cpp only
 
 orchid_stage(preprocess SOURCES preprocess/outline.cpp DEPENDS geometry cgal)
@@ -107,7 +107,8 @@ orchid_stage(flower SOURCES
   flower/flower.cpp
   DEPENDS base document preprocess cutout surface sculpt)
 
-# Camera framing, views and render quality: shared by the glTF and POV-Ray writers.
+# Camera framing, views and render quality: shared by the POV-Ray scene writer, the
+# renderer and the command line (and the glTF camera DESIGN.md section 4 asks for).
 orchid_stage(scene SOURCES
   scene/view.cpp
   scene/quality.cpp
@@ -135,7 +136,7 @@ orchid_stage(render SOURCES
   render/povray.cpp
   DEPENDS base scene)
 
-orchid_stage(compare SOURCES compare/mesh_compare.cpp DEPENDS export imaging)
+orchid_stage(compare SOURCES compare/mesh_compare.cpp DEPENDS export)
 
 # The whole library, for the executable, the tests and the benchmarks.
 add_library(orchid INTERFACE)

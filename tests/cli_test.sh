@@ -77,7 +77,9 @@ differs() {
   local what=$1 out=$2 ref=$3
   shift 3
   if "$@" >"$tmp/out" 2>"$tmp/err"; then
-    cmp -s "$out" "$ref" && bad "$what: the output is the reference's" || ok "$what"
+    if [ ! -s "$out" ]; then bad "$what: no output to compare"
+    elif cmp -s "$out" "$ref"; then bad "$what: the output is the reference's"
+    else ok "$what"; fi
   else
     bad "$what: the reference build failed (exit $?): $(cat "$tmp/err")"
   fi

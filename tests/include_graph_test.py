@@ -73,11 +73,11 @@ def main():
                     findings.append(f"{path}:{line_no}: stage '{stage}' includes '{target}' of stage "
                                     f"'{to_stage}', which it does not link")
                 graph[path].append("src/" + target)
-            m = re.match(r"\s*#\s*include\s*<([^>]+)>", line)
+            m = re.match(r'\s*#\s*include\s*[<"]([^>"]+)[>"]', line)  # "tiny_gltf.h" is a door too
             if m:
                 for prefix, doors in DOORS.items():
                     if m.group(1).startswith(prefix) and path not in doors:
-                        findings.append(f"{path}:{line_no}: includes <{m.group(1)}>, which only "
+                        findings.append(f"{path}:{line_no}: includes {m.group(1)}, which only "
                                         f"{' and '.join(sorted(doors))} may")
     # Cycles: a depth-first walk that meets a file still on its path.
     state = {}

@@ -13,7 +13,6 @@
 #pragma once
 
 #include <optional>
-
 #include <vector>
 
 #include "cutout/fallback_axes.h"

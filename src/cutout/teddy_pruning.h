@@ -38,7 +38,7 @@ struct TeddyTriangulation {
 };
 
 // Classes and pruning of `mesh`, a boundary-only triangulation whose vertices are its
-// ring (counter-clockwise, as cutout/triangulate.h makes it), given its dual.
+// ring (counter-clockwise, as cgal/triangulate.h makes it), given its dual.
 //
 // Pruning (section 6.2, Fig. 9): from each terminal, a walk through sleeves towards
 // the first junction; at every edge it crosses, the stretch of the ring cut off so far
@@ -51,7 +51,7 @@ struct TeddyTriangulation {
 TeddyTriangulation teddy_triangulation(FlatMesh mesh, const TriangleDual& dual);
 
 // The same of a prepared outline `ring` (counter-clockwise, simple): its boundary-only
-// triangulation (cutout/triangulate.h) and that one's dual made here. What the column
+// triangulation (cgal/triangulate.h) and that one's dual made here. What the column
 // inflates about, without the rest of the fold analysis.
 TeddyTriangulation teddy_triangulation(const std::vector<Vec2>& ring);
 

@@ -72,8 +72,8 @@ bool apply_poses(const std::vector<const Operation*>& all, const PartNames& name
         ok = false;
     } else if (const auto* mirror = std::get_if<MirrorOp>(&op->action)) {
       parts.add_copy(mirrored_part(part, flower.head), mirror->as);
-    } else {
-      const ArrangeOp& arrange = std::get<ArrangeOp>(op->action);
+    } else if (const auto* arranged = std::get_if<ArrangeOp>(&op->action)) {
+      const ArrangeOp& arrange = *arranged;
       std::optional<Arrangement> copies = arrange_parts(*op, arrange, part, parts[arrange.petal], flower.head, problems);
       if (!copies) {
         ok = false;

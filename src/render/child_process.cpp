@@ -49,7 +49,7 @@ std::optional<ChildExit> run_child(const ChildRun& run) {
   for (;;) {
     const pid_t done = ::waitpid(pid, &status, WNOHANG);
     if (done == pid) break;
-    if (done < 0 && errno != EINTR) break;
+    if (done < 0 && errno != EINTR) return std::nullopt;  // not ours to wait for: no exit to report
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (elapsed > run.timeout_seconds) {
       ::kill(pid, SIGKILL);

@@ -27,7 +27,8 @@ struct ChildExit {
   bool not_started() const { return exited && code == 127; }  // no folder, log or program
 };
 
-// Runs the child and waits for it; nullopt, with errno set, if it cannot be started.
+// Runs the child and waits for it; nullopt, with errno set, if it cannot be started or
+// waited for.
 std::optional<ChildExit> run_child(const ChildRun& run);
 
 }  // namespace orchid

@@ -60,9 +60,13 @@ FoldSpec spec_about(const FoldAxis& axis, const std::vector<Vec2>& perimeter, do
 // "at" look dragged (section 7.2), the vertices `moving` of `flat` setting its reach.
 std::optional<double> fold_angle(const Operation& op, const FoldSpec& spec, const std::vector<char>& moving,
                                  const FlatMesh& flat, Problems& problems) {
+  if (const CreaseOp* crease = std::get_if<CreaseOp>(&op.action)) return crease->angle * M_PI / 180;
   const FoldOp* fold = std::get_if<FoldOp>(&op.action);
-  const std::optional<double> degrees = fold ? fold->angle : std::get<CreaseOp>(op.action).angle;
-  if (degrees) return *degrees * M_PI / 180;
+  if (fold && fold->angle) return *fold->angle * M_PI / 180;
+  if (!fold || !fold->drag) {  // the reader never makes one; a document built in code might
+    op.problem(problems, op.offset, "a fold needs an \"angle\" or a \"drag\"");
+    return std::nullopt;
+  }
   double dmax = 0;
   for (std::size_t i = 0; i < moving.size(); ++i)
     if (moving[i]) dmax = std::max(dmax, std::fabs(dot(flat.vertices[i] - spec.origin, spec.normal)));
@@ -116,17 +120,20 @@ std::optional<FoldPlan> plan_folds(const std::vector<ShapingOp>& ops, const Part
                                    Problems& problems) {
   FoldPlan plan;
   FoldSites sites(part.analysis);  // and the creases' as they are made
-  const VertexNeighbours next = vertex_neighbours(part.flat.triangles, part.flat.vertices.size());  // once for all the part's folds
+  // Once for all the part's folds.
+  const VertexNeighbours next = vertex_neighbours(part.flat.triangles, part.flat.vertices.size());
   bool ok = true;
   for (const ShapingOp& shaping : ops) {
     const Operation& op = *shaping.op;
     std::optional<int> area;
     if (const FoldOp* fold = std::get_if<FoldOp>(&op.action)) {
       area = picked_area(op, *fold, part, problems);
-    } else if (auto crease = make_crease(op, std::get<CreaseOp>(op.action), part.analysis.mesh.vertices, problems)) {
-      sites.add(*crease);
-      area = static_cast<int>(sites.areas.size() - crease->pieces.size() + crease->lifted);
-      plan.creases.push_back(std::move(*crease));
+    } else if (const CreaseOp* line = std::get_if<CreaseOp>(&op.action)) {
+      if (auto crease = make_crease(op, *line, part.analysis.mesh.vertices, problems)) {
+        sites.add(*crease);
+        area = static_cast<int>(sites.areas.size() - crease->pieces.size() + crease->lifted);
+        plan.creases.push_back(std::move(*crease));
+      }
     }
     std::optional<PlannedFold> f;
     if (area) f = plan_fold(shaping, *area, sites, part, next, plane_z, problems);

@@ -14,7 +14,7 @@ namespace orchid {
 // (those too near the ring or the last one dropped), so that the body's steep flanks get
 // two rows of triangles, not one; the lattice (cutout/lattice.h) keeps 0.9 spacings off
 // the ring. The result's first vertices are the ring's, then the collar's, then the
-// lattice's (cutout/triangulate.h).
+// lattice's (cgal/triangulate.h).
 FlatMesh column_layout(const std::vector<Vec2>& ring, double spacing);
 
 }  // namespace orchid

@@ -2,6 +2,10 @@
 # it links and no other. Each probe compiles tests/layering/probe.cpp as if it were a file
 # of STAGE including HEADER; the ones running back up or sideways must fail to compile.
 function(layering_probe name stage header expect)
+  # A probe of a header that is not there at all would pass for the wrong reason.
+  if(NOT EXISTS ${CMAKE_SOURCE_DIR}/src/${header})
+    message(FATAL_ERROR "layering probe ${name}: no src/${header}")
+  endif()
   add_library(layering_${name} OBJECT EXCLUDE_FROM_ALL probe.cpp)
   target_link_libraries(layering_${name} PRIVATE orchid_${stage})
   target_compile_definitions(layering_${name} PRIVATE "ORCHID_PROBE_HEADER=\"${header}\"")

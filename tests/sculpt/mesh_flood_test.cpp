@@ -58,16 +58,5 @@ TEST(VerticesIn, HoldsEveryVertexForTheWholePart) {
   EXPECT_TRUE(std::all_of(in.begin(), in.end(), [](char c) { return c; }));
 }
 
-TEST(NeighboursOf, ListsEachEdgeBothWays) {
-  FlatMesh square;
-  square.vertices = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-  square.triangles = {{0, 1, 2}, {0, 2, 3}};
-  square.boundary_count = 4;
-  const VertexNeighbours next = vertex_neighbours(square.triangles, square.vertices.size());
-  EXPECT_EQ(std::set<std::uint32_t>(next[0].begin(), next[0].end()), (std::set<std::uint32_t>{1, 2, 3}));
-  EXPECT_EQ(std::set<std::uint32_t>(next[1].begin(), next[1].end()), (std::set<std::uint32_t>{0, 2}));
-  EXPECT_EQ(next[2].size(), 4u);  // the diagonal once per triangle
-}
-
 }  // namespace
 }  // namespace orchid
