@@ -45,7 +45,11 @@ std::vector<Vec2> interior_lattice(const std::vector<Vec2>& ring, double spacing
   // thin, diagonal outline).
   std::vector<Segment> edges;
   for (std::size_t i = 0; i < n; ++i) edges.push_back({ring[i], ring[(i + 1) % n]});
-  const SegmentGrid to_ring(std::move(edges), box, std::max(clearance, spacing));
+  // Cells no smaller than the box shared among 4 per edge, as they were before the grid
+  // was shared: finer ones cost more to walk than they save (BM_CutoutSurface).
+  const double box_area = std::max(box.size().x * box.size().y, 1e-300);
+  const double cell = std::max({clearance, spacing, std::sqrt(box_area / (4.0 * static_cast<double>(n)))});
+  const SegmentGrid to_ring(std::move(edges), box, cell);
 
   for (auto r = first_row; r <= last_row; ++r) {
     auto& xs = crossings[static_cast<std::size_t>(r - first_row)];

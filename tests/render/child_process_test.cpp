@@ -2,21 +2,14 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <optional>
+#include <string>
 
 #include "render/temp_dir.h"
+#include "scratch_dir.h"
 
 namespace orchid {
 namespace {
-
-std::string read_all(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 ChildRun shell(const std::string& folder, const std::string& script) {
   ChildRun run;
@@ -40,14 +33,14 @@ TEST_F(RunChild, RunsInItsFolderWithItsOwnEnvironmentAndLogsBothStreams) {
   const auto exit = run_child(shell(folder(), "pwd; echo \"$ORCHID_TEST ${HOME:-no-home}\"; echo oops >&2"));
   ASSERT_TRUE(exit);
   EXPECT_TRUE(exit->ok());
-  EXPECT_EQ(read_all(folder() + "/log.txt"), folder() + "\nseen no-home\noops\n");
+  EXPECT_EQ(test::read_file(folder() + "/log.txt"), folder() + "\nseen no-home\noops\n");
 }
 
 TEST_F(RunChild, ReadsNothingFromStandardInput) {
   const auto exit = run_child(shell(folder(), "cat; echo done"));
   ASSERT_TRUE(exit);
   EXPECT_TRUE(exit->ok());
-  EXPECT_EQ(read_all(folder() + "/log.txt"), "done\n");
+  EXPECT_EQ(test::read_file(folder() + "/log.txt"), "done\n");
 }
 
 TEST_F(RunChild, ReportsTheExitCode) {
