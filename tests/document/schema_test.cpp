@@ -1,5 +1,11 @@
 // The JSON Schema `orchidc schema` prints: JSON, about both formats, and with the same
 // limits and names as the reader and the document model.
+// GCC 12 warns, falsely, that std::regex's own std::function members "may be used
+// uninitialized" when it compiles <regex> with -O2 and the sanitizers (the ASan pass of
+// scripts/test, where warnings are errors). The warning is inside libstdc++, not here.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include "document/schema.h"
 
 #include <gtest/gtest.h>

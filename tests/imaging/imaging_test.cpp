@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -224,6 +228,11 @@ TEST_F(CompareImages, WhatIsNotAnImageIsBadInput) {
 TEST_F(CompareImages, APngCutShortIsBadInput) {
   const std::string whole = png_bytes(gradient());
   const std::string a = s.png("a.png", gradient()), b = s.write("b.png", whole.substr(0, whole.size() / 2));
+#if defined(__SANITIZE_ADDRESS__)
+  // OpenImageIO 2.4 leaks its error message when libpng longjmps out of a short read
+  // (PNGInput::PngReadCallback): not orchidc's to mend, so LeakSanitizer looks away.
+  __lsan::ScopedDisabler openimageio_leaks;
+#endif
   EXPECT_FALSE(compare_images(a, b, 0.1, "", problems).has_value());
   expect_one_problem(problems, ProblemKind::BadInput, b);
 }
