@@ -7,6 +7,8 @@
 #include <fstream>
 #include <variant>
 
+#include "documents.h"
+
 namespace orchid {
 namespace {
 
@@ -22,22 +24,10 @@ const char* kGood = R"({
   ]
 })";
 
-std::optional<Document> read(const std::string& text, Problems& problems) {
-  return read_document(SourceFile("doc.json", text), problems);
-}
-
-// The one problem of reading `text`, with its place.
-Problem only_problem(const std::string& text) {
-  Problems problems;
-  EXPECT_FALSE(read(text, problems).has_value());
-  EXPECT_EQ(problems.size(), 1u);
-  for (const Problem& p : problems.list()) std::cerr << format_problem(p) << "\n";
-  return problems.empty() ? Problem{} : problems.list()[0];
-}
 
 TEST(ReadDocument, ReadsEveryCutoutField) {
   Problems problems;
-  auto doc = read(kGood, problems);
+  auto doc = test::read(kGood, problems);
   ASSERT_TRUE(doc);
   EXPECT_EQ(doc->name, "test");
   EXPECT_EQ(doc->units, Units::Centimetres);
@@ -72,7 +62,7 @@ TEST(ReadDocument, DefaultsTheNameToTheFileStemAndUnitsToMillimetres) {
 }
 
 TEST(ReadDocument, RefusesAnUnknownKeyAtItsPlaceAndSuggestsTheNearOne) {
-  const Problem p = only_problem(R"({"format": "orchid/1", "components": [
+  const Problem p = test::only_read(R"({"format": "orchid/1", "components": [
     {"id": "m", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]], "sanp": false}]})");
   EXPECT_EQ(p.line, 2u);
   EXPECT_EQ(p.column, 67u);
@@ -81,7 +71,7 @@ TEST(ReadDocument, RefusesAnUnknownKeyAtItsPlaceAndSuggestsTheNearOne) {
 }
 
 TEST(ReadDocument, NamesTheComponentAndPointOfAWrongNumber) {
-  const Problem p = only_problem(R"({"format": "orchid/1", "components": [
+  const Problem p = test::only_read(R"({"format": "orchid/1", "components": [
     {"id": "m", "kind": "cutout", "outline": [[0,0],[1,"x"],[0,1]]}]})");
   EXPECT_EQ(p.line, 2u);
   EXPECT_EQ(p.column, 56u);  // the "x"
@@ -90,13 +80,13 @@ TEST(ReadDocument, NamesTheComponentAndPointOfAWrongNumber) {
 }
 
 TEST(ReadDocument, RefusesUnknownKindsBadIdsAndDuplicateIds) {
-  EXPECT_NE(only_problem(R"({"format": "orchid/1", "components": [{"id": "m", "kind": "leaf", "outline": [[0,0],[1,0],[0,1]]}]})")
+  EXPECT_NE(test::only_read(R"({"format": "orchid/1", "components": [{"id": "m", "kind": "leaf", "outline": [[0,0],[1,0],[0,1]]}]})")
                 .message.find("unknown kind"),
             std::string::npos);
-  EXPECT_NE(only_problem(R"({"format": "orchid/1", "components": [{"id": "m m", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}]})")
+  EXPECT_NE(test::only_read(R"({"format": "orchid/1", "components": [{"id": "m m", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}]})")
                 .message.find("\"id\" must be"),
             std::string::npos);
-  const Problem dup = only_problem(R"({"format": "orchid/1", "components": [
+  const Problem dup = test::only_read(R"({"format": "orchid/1", "components": [
       {"id": "m", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]},
       {"id": "m", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}]})");
   EXPECT_EQ(dup.line, 3u);
@@ -104,30 +94,30 @@ TEST(ReadDocument, RefusesUnknownKindsBadIdsAndDuplicateIds) {
 }
 
 TEST(ReadDocument, RefusesAWrongFormatUnitsAndLayer) {
-  EXPECT_NE(only_problem(R"({"format": "orchid/2", "components": [{"id": "m", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}]})")
+  EXPECT_NE(test::only_read(R"({"format": "orchid/2", "components": [{"id": "m", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}]})")
                 .message.find("unsupported format"),
             std::string::npos);
-  EXPECT_NE(only_problem(R"({"format": "orchid/1", "units": "in", "components": [{"id": "m", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}]})")
+  EXPECT_NE(test::only_read(R"({"format": "orchid/1", "units": "in", "components": [{"id": "m", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}]})")
                 .message.find("unknown units"),
             std::string::npos);
-  EXPECT_NE(only_problem(R"({"format": "orchid/1", "components": [{"id": "m", "kind": "cutout", "layer": 1.5, "outline": [[0,0],[1,0],[0,1]]}]})")
+  EXPECT_NE(test::only_read(R"({"format": "orchid/1", "components": [{"id": "m", "kind": "cutout", "layer": 1.5, "outline": [[0,0],[1,0],[0,1]]}]})")
                 .message.find("whole number"),
             std::string::npos);
-  EXPECT_NE(only_problem(R"({"format": "orchid/1", "components": [{"id": "m", "kind": "cutout", "detail": -1, "outline": [[0,0],[1,0],[0,1]]}]})")
+  EXPECT_NE(test::only_read(R"({"format": "orchid/1", "components": [{"id": "m", "kind": "cutout", "detail": -1, "outline": [[0,0],[1,0],[0,1]]}]})")
                 .message.find("positive"),
             std::string::npos);
 }
 
 TEST(ReadDocument, AcceptsAWholeNumberWrittenWithAFraction) {
   Problems problems;
-  auto doc = read(R"({"format": "orchid/1", "components": [{"id": "m", "kind": "cutout", "layer": 2.0,
+  auto doc = test::read(R"({"format": "orchid/1", "components": [{"id": "m", "kind": "cutout", "layer": 2.0,
                       "outline": [[0,0],[1,0],[0,1]]}]})", problems);
   ASSERT_TRUE(doc);
   EXPECT_EQ(doc->components[0].layer, 2);
 }
 
 TEST(ReadDocument, RefusesACoordinateFartherThanAKilometreInItsUnits) {
-  const Problem p = only_problem(R"({"format": "orchid/1", "units": "cm", "components": [
+  const Problem p = test::only_read(R"({"format": "orchid/1", "units": "cm", "components": [
       {"id": "far", "kind": "cutout", "outline": [[0,0],[1e6,0],[0,1]]}]})");
   EXPECT_EQ(p.component, "far");
   EXPECT_EQ(p.line, 2u);
@@ -136,14 +126,14 @@ TEST(ReadDocument, RefusesACoordinateFartherThanAKilometreInItsUnits) {
 
 TEST(ReadDocument, ReportsEveryProblemNotJustTheFirst) {
   Problems problems;
-  EXPECT_FALSE(read(R"({"format": "orchid/1", "colour": 1, "components": [
+  EXPECT_FALSE(test::read(R"({"format": "orchid/1", "colour": 1, "components": [
       {"id": "a", "kind": "cutout"}, {"kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}]})",
                     problems));
   EXPECT_EQ(problems.size(), 3u);  // unknown key, missing outline, missing id
 }
 
 TEST(ReadDocument, SaysWhatIsNotSupportedYet) {
-  const Problem p = only_problem(R"({"format": "orchid/1", "components": [
+  const Problem p = test::only_read(R"({"format": "orchid/1", "components": [
       {"id": "c", "kind": "column", "outline": [[0,0],[1,0],[0,1]], "material": {"bump": {"from": "texture"}}}]})");
   EXPECT_NE(p.message.find("not supported"), std::string::npos);
 }
@@ -156,7 +146,7 @@ TEST(ReadDocumentFile, TellsAMissingFileFromBadData) {
 
 TEST(ReadDocument, ReadsTheDocumentsOperationsInOrder) {
   Problems problems;
-  auto doc = read(R"({"format": "orchid/1", "components": [{"id": "c", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}],
+  auto doc = test::read(R"({"format": "orchid/1", "components": [{"id": "c", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}],
     "operations": [{"mirror": {"component": "c", "as": "d"}}, {"fold": {"component": "c", "at": [0.2, 0.2], "angle": 5}}]})",
                   problems);
   ASSERT_TRUE(doc);

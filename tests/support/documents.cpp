@@ -35,12 +35,27 @@ std::optional<Flower> with_ops(const std::string& open, const std::string& ops, 
   return build(open + ops + "]}", problems);
 }
 
-Problem only(const std::string& text) {
-  Problems problems;
-  EXPECT_FALSE(build(text, problems).has_value());
+namespace {
+
+// The one problem of a failed step, failing the test unless there is exactly one.
+Problem the_one(const Problems& problems) {
   EXPECT_EQ(problems.size(), 1u);
   for (const Problem& p : problems.list()) std::cerr << format_problem(p) << "\n";
   return problems.empty() ? Problem{} : problems.list()[0];
+}
+
+}  // namespace
+
+Problem only(const std::string& text) {
+  Problems problems;
+  EXPECT_FALSE(build(text, problems).has_value());
+  return the_one(problems);
+}
+
+Problem only_read(const std::string& text) {
+  Problems problems;
+  EXPECT_FALSE(read(text, problems).has_value());
+  return the_one(problems);
 }
 
 Problem only(const std::string& open, const std::string& ops) { return only(open + ops + "]}"); }

@@ -34,6 +34,9 @@ std::optional<Flower> with_ops(const std::string& open, const std::string& ops, 
 // log.
 Problem only(const std::string& text);
 
+// The one problem reading `text` gives, as only(text) does for building it.
+Problem only_read(const std::string& text);
+
 // The one problem `open` with `ops` gives, as only(text) does.
 Problem only(const std::string& open, const std::string& ops);
 
