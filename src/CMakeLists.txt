@@ -16,7 +16,7 @@ function(orchid_stage stage)
 endfunction()
 
 # Problems with a place, source files, the version: what every stage may report with.
-orchid_stage(base SOURCES base/source_file.cpp base/problems.cpp)
+orchid_stage(base SOURCES base/source_file.cpp base/problems.cpp base/utf8.cpp base/quote.cpp)
 target_include_directories(orchid_base PUBLIC ${ORCHID_GENERATED}/version)  # version.h
 
 orchid_stage(geometry SOURCES

@@ -10,6 +10,8 @@ target_link_libraries(orchid_test_support PUBLIC orchid GTest::gtest)
 add_executable(orchid_tests
   base/source_file_test.cpp
   base/problems_test.cpp
+  base/utf8_test.cpp
+  base/quote_test.cpp
   geometry/polyline_test.cpp
   geometry/segment_grid_test.cpp
   geometry/ring_crossing_test.cpp
