@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "base/quote.h"
 #include "commands.h"
 #include "export/analysis_writer.h"
 #include "export/output_file.h"
@@ -14,8 +15,8 @@ namespace orchid::cli {
 int run_analyze(const AnalyzeArgs& args) {
   for (const std::string& out : args.outputs)
     if (!ends_with(out, ".json") && !ends_with(out, ".svg") && out != "-") {
-      std::fprintf(stderr, "orchidc analyze: error: write .json, .svg, or - for JSON on standard output, not '%s'\n",
-                   out.c_str());
+      std::fprintf(stderr, "orchidc analyze: error: write .json, .svg, or - for JSON on standard output, not %s\n",
+                   quoted_input(out, '\'', kQuotedPathChars).c_str());
       return kUsage;
     }
   Problems problems;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "base/quote.h"
 #include "commands.h"
 #include "export/gltf_writer.h"
 #include "export/output_file.h"
@@ -35,8 +36,9 @@ int run_build(const BuildArgs& args) {
   for (const std::string& out : args.outputs) {
     const auto format = format_of(out);
     if (!format) {
-      std::fprintf(stderr, "orchidc build: error: cannot tell the format of output '%s' from its extension "
-                           "(orchidc writes .gltf, .glb, .pov, .png, or - for glTF on standard output)\n", out.c_str());
+      std::fprintf(stderr, "orchidc build: error: cannot tell the format of output %s from its extension "
+                           "(orchidc writes .gltf, .glb, .pov, .png, or - for glTF on standard output)\n",
+                   quoted_input(out, '\'', kQuotedPathChars).c_str());
       return kUsage;
     }
     formats.push_back(*format);

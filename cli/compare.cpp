@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "base/quote.h"
 #include "commands.h"
 #include "compare/mesh_compare.h"
 #include "export/output_file.h"
@@ -40,7 +41,7 @@ int compare_mesh_files(const CompareArgs& args) {
   }
   std::printf("differ (%zu difference%s):", c.differences.size(), c.differences.size() == 1 ? "" : "s");
   for (std::size_t i = 0; i < c.differences.size() && i < 8; ++i)
-    std::printf("%s mesh '%s': %s", i ? ";" : "", c.differences[i].mesh.c_str(), c.differences[i].what.c_str());
+    std::printf("%s mesh %s: %s", i ? ";" : "", quoted_input(c.differences[i].mesh).c_str(), c.differences[i].what.c_str());
   if (c.differences.size() > 8) std::printf("; and %zu more", c.differences.size() - 8);
   std::printf("\n");
   return kDiffer;
@@ -93,7 +94,8 @@ int run_compare(const CompareArgs& args) {
   const Kind ka = kind_of(args.a), kb = kind_of(args.b);
   if (ka == Kind::Unknown || ka != kb) {
     std::fprintf(stderr, "orchidc compare: error: compare two glTF files (.gltf, .glb) or two PNG files, "
-                         "not '%s' and '%s'\n", args.a.c_str(), args.b.c_str());
+                         "not %s and %s\n", quoted_input(args.a, '\'', kQuotedPathChars).c_str(),
+                 quoted_input(args.b, '\'', kQuotedPathChars).c_str());
     return kUsage;
   }
   if (ka == Kind::Mesh && !args.diff.empty()) {

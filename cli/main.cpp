@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "base/quote.h"
 #include "commands.h"
 #include "exit_codes.h"
 #include "version.h"
@@ -193,8 +194,8 @@ int main(int argc, char** argv) {
     }
   };
   if (argc > 1 && argv[1][0] != '-' && !is_command(argv[1])) {
-    std::fprintf(stderr, "orchidc: error: unknown command '%s' (the commands are build, check, render, analyze, compare and schema; "
-                         "see orchidc --help)\n", argv[1]);
+    std::fprintf(stderr, "orchidc: error: unknown command %s (the commands are build, check, render, analyze, compare and schema; "
+                         "see orchidc --help)\n", orchid::quoted_input(argv[1]).c_str());
     return kUsage;
   }
   return parse_and_run(app, argc, argv, exit_code);

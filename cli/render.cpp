@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "base/quote.h"
 #include "commands.h"
 #include "export/output_file.h"
 #include "export/pov_writer.h"
@@ -35,24 +36,24 @@ int run_render(const RenderArgs& args) {
   PovOptions pov;
   const auto view = parse_view(args.view);
   if (!view) {
-    std::fprintf(stderr, "orchidc render: error: --view must be front, three-quarter, side or top, not '%s'\n", args.view.c_str());
+    std::fprintf(stderr, "orchidc render: error: --view must be front, three-quarter, side or top, not %s\n", quoted_input(args.view).c_str());
     return kUsage;
   }
   const auto size = parse_size(args.size);
   if (!size) {
-    std::fprintf(stderr, "orchidc render: error: --size must be WIDTHxHEIGHT, each 16 to 8192, not '%s'\n", args.size.c_str());
+    std::fprintf(stderr, "orchidc render: error: --size must be WIDTHxHEIGHT, each 16 to 8192, not %s\n", quoted_input(args.size).c_str());
     return kUsage;
   }
   pov.view = *view, pov.width = size->width, pov.height = size->height;
   const auto quality = parse_quality(args.quality);
   if (!quality) {
-    std::fprintf(stderr, "orchidc render: error: --quality must be draft or final, not '%s'\n", args.quality.c_str());
+    std::fprintf(stderr, "orchidc render: error: --quality must be draft or final, not %s\n", quoted_input(args.quality).c_str());
     return kUsage;
   }
   pov.quality = *quality;
   if (!args.scene.empty() && (args.scene == args.output || !ends_with(args.scene, ".pov"))) {
-    std::fprintf(stderr, "orchidc render: error: --scene must be a .pov file other than the output, not '%s'\n",
-                 args.scene.c_str());
+    std::fprintf(stderr, "orchidc render: error: --scene must be a .pov file other than the output, not %s\n",
+                 quoted_input(args.scene, '\'', kQuotedPathChars).c_str());
     return kUsage;
   }
   if (!(args.timeout > 0) || !std::isfinite(args.timeout)) {
@@ -60,7 +61,7 @@ int run_render(const RenderArgs& args) {
     return kUsage;
   }
   if (!ends_with(args.output, ".png")) {
-    std::fprintf(stderr, "orchidc render: error: the output must be a .png file, not '%s'\n", args.output.c_str());
+    std::fprintf(stderr, "orchidc render: error: the output must be a .png file, not %s\n", quoted_input(args.output, '\'', kQuotedPathChars).c_str());
     return kUsage;
   }
   Problems problems;

@@ -102,4 +102,44 @@ grep -q "fold-copied.ops.json:2:[0-9]*: error: component 'petal': 'petal' was co
 expect_exit "schema succeeds" 0 "$orchidc" schema
 python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); assert "orchid/1" in json.dumps(s)' "$tmp/out" && ok "schema is JSON about orchid/1" || bad "schema is not JSON"
 
+
+# Echoed input is quoted and cut (DESIGN.md section 5): ids, keys, kinds, colours, and
+# operations naming unknown parts, with escape codes, bells, newlines, bytes that are not
+# UTF-8 and a 1 MB id, print a short stderr with no control byte but the line ends.
+python3 - "$tmp/hostile.json" <<'PY'
+import json, sys
+evil = "\u001b[31m\u0007\u001b]0;pwned\u0007\nline\u009b"
+tri = [[0, 0], [10, 0], [0, 10]]
+doc = {"format": "orchid/1", "units": evil, "components": [
+    {"id": "c", "kind": "cutout", "outline": tri, "material": {"color": evil}},
+    {"id": evil, "kind": evil, "outline": tri, evil: 1},
+    {"id": "x" * (1 << 20), "kind": "cutout", "outline": tri}],
+    "operations": [{"fold": {"component": "y" * (1 << 20), "at": [1, 1], "angle": 10}},
+                   {"rotate": {"component": "c" * 70, "yaw": 5}}]}
+open(sys.argv[1], "w").write(json.dumps(doc))
+doc = {"format": "orchid/1", "components": [{"id": "c", "kind": "cutout", "outline": tri}],
+       "operations": [{"fold": {"component": evil + "y" * (1 << 20), "at": [1, 1], "angle": 10}}]}
+open(sys.argv[1].replace(".json", "-op.json"), "w").write(json.dumps(doc))
+PY
+# Bytes that are not UTF-8 can only come from the command line (the JSON parser refuses them).
+expect_exit "a hostile document is a data error" 65 "$orchidc" check "$tmp/hostile.json"
+no_control_bytes() {  # C0 but the line ends, DEL, NUL, and C1 controls in UTF-8
+  ! LC_ALL=C grep -q $'[\x01-\x09\x0b-\x1f\x7f]' "$1" && ! LC_ALL=C grep -q $'\xc2[\x80-\x9f]' "$1" &&
+    ! tr -d -c '\000' <"$1" | grep -q .
+}
+no_control_bytes "$tmp/err" && ok "no raw control byte reaches the terminal" || bad "raw control bytes in: $(cat -v "$tmp/err" | head -c 600)"
+size=$(wc -c <"$tmp/err") lines=$(wc -l <"$tmp/err")
+[ "$size" -lt 4000 ] && ok "a 1 MB id prints a short message ($size bytes, $lines lines)" || bad "stderr is $size bytes"
+grep -qF "\"$(printf 'x%.0s' $(seq 64))\"... (1048576 bytes)" "$tmp/err" && grep -qF 'unknown kind "\x1b[31m\x07' "$tmp/err" &&
+  ok "the echoed text is escaped and cut, saying its length" || bad "not quoted and cut: $(head -c 600 "$tmp/err")"
+expect_exit "an operation on a hostile unknown part is a data error" 65 "$orchidc" check "$tmp/hostile-op.json"
+no_control_bytes "$tmp/err" && [ "$(wc -c <"$tmp/err")" -lt 1000 ] &&
+  grep -qF "component '\x1b[31m\x07\x1b]0;pwned\x07\x0aline\u009byyy" "$tmp/err" &&
+  ok "the unknown part's name is escaped and cut where the flower echoes it" || bad "unknown part echoed: $(head -c 600 "$tmp/err" | cat -v)"
+expect_exit "an unknown command of hostile bytes is a usage error" 64 "$orchidc" $'bu\x1b[2J\xff\x07ild'
+no_control_bytes "$tmp/err" && grep -qF "unknown command 'bu\x1b[2J\xff\x07ild'" "$tmp/err" &&
+  ok "the unknown command is echoed escaped" || bad "unknown command echoed: $(cat -v "$tmp/err")"
+expect_exit "a hostile --view is a usage error" 64 "$orchidc" render "$sample" -o "$tmp/v.png" --view "$(printf 'v\033[2J%.0s' $(seq 5000))"
+no_control_bytes "$tmp/err" && [ "$(wc -c <"$tmp/err")" -lt 1000 ] && ok "a hostile option value is echoed escaped and cut" || bad "--view echoed: $(head -c 600 "$tmp/err" | cat -v)"
+
 finish

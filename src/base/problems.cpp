@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "base/quote.h"
+
 namespace orchid {
 namespace {
 
@@ -29,7 +31,7 @@ std::string format_problem(const Problem& p) {
     out += " ";
   }
   out += "error: ";
-  if (!p.component.empty()) out += "component '" + p.component + "': ";
+  if (!p.component.empty()) out += "component " + quoted_input(p.component) + ": ";
   out += p.message;
   return out;
 }

@@ -29,7 +29,8 @@ struct Problem {
   std::string message;
 };
 
-// "FILE:LINE:COL: error: component 'ID': MESSAGE", leaving out what is unknown.
+// "FILE:LINE:COL: error: component 'ID': MESSAGE", leaving out what is unknown; the
+// id quoted and cut (base/quote.h), since it may be any text of the input.
 std::string format_problem(const Problem& p);
 
 // A number for a message: three significant digits ("1e-05", "0.25", "2e+06").

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/quote.h"
 #include "geometry/ring_order.h"
 
 namespace orchid {
@@ -73,7 +74,7 @@ std::optional<Rotation> requested_rotation(const Operation& op, const RotateOp& 
 }
 
 void refuse_centred(const Operation& op, const Part& part, const std::string& what, Problems& problems) {
-  op.problem(problems, op.offset, "'" + part.id + "' is centred on the head, so it has no direction to " + what);
+  op.problem(problems, op.offset, quoted_input(part.id) + " is centred on the head, so it has no direction to " + what);
 }
 
 void rotate_part(Part& part, Vec3 pivot, const Rotation& rotation) {
