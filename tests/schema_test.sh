@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `orchidc schema` accepts every sample, and refuses a document with an unknown key
-# (so the check can fail).
+# (so the check can fail); ajv and `orchidc check` agree at every limit the schema states
+# (schema_boundaries.py lists the fields).
 set -euo pipefail
 orchidc=$1 root=$2
 tmp=$(mktemp -d)
@@ -25,3 +26,5 @@ for body in '{"component": "c"}' '{"component": "c", "yaw": 5, "trackball": {"fr
   fi
 done
 echo "ok: the schema and the reader refuse a rotate with neither or both forms"
+# At, just inside and just outside every limit, ajv's verdict is the reader's.
+python3 "$root/tests/schema_boundaries.py" "$orchidc" "$tmp/schema.json" "$root/tests/validator/validate-schema.js" "$tmp/boundaries"

@@ -3,10 +3,12 @@
 
 #include <algorithm>
 
+#include "document/format_limits.h"
+
 namespace orchid {
 
 bool is_component_id(const std::string& s) {
-  return !s.empty() && s.size() <= 64 && std::all_of(s.begin(), s.end(), [](char c) {
+  return !s.empty() && s.size() <= format::kMaxIdChars && std::all_of(s.begin(), s.end(), [](char c) {
     return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
   });
 }

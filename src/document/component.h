@@ -13,7 +13,7 @@
 
 namespace orchid {
 
-// Whether `s` is a valid component id, [A-Za-z0-9_-]{1,64} (copies' ids too).
+// Whether `s` is a valid component id, [A-Za-z0-9_-]{1,format::kMaxIdChars} (copies' ids too).
 bool is_component_id(const std::string& s);
 
 enum class ComponentKind { Sepal, Petal, Labellum, Column, Cutout };

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "base/quote.h"
 #include "document/component.h"
+#include "document/format_limits.h"
 
 namespace orchid {
 namespace {
@@ -113,14 +115,15 @@ std::optional<Stroke> FieldReader::stroke(const JsonValue& v, const std::string&
 std::optional<Color> FieldReader::color(const JsonValue& v) {
   if (!expect(v, JsonValue::Type::String, "\"color\"")) return std::nullopt;
   auto c = color_from_hex(v.string);
-  if (!c) error(v.offset, "\"color\" must be \"#rrggbb\" or \"#rgb\", not \"" + v.string + "\"");
+  if (!c) error(v.offset, "\"color\" must be \"#rrggbb\" or \"#rgb\", not " + quoted_input(v.string, '"'));
   return c;
 }
 
 std::optional<std::string> FieldReader::component_id(const JsonValue& v, const std::string& what) {
   if (!expect(v, JsonValue::Type::String, what)) return std::nullopt;
   if (!is_component_id(v.string)) {
-    error(v.offset, what + " must be 1 to 64 letters, digits, '_' or '-', not \"" + v.string + "\"");
+    error(v.offset, what + " must be 1 to " + std::to_string(format::kMaxIdChars) + " letters, digits, '_' or '-', not " +
+                        quoted_input(v.string, '"'));
     return std::nullopt;
   }
   return v.string;
@@ -148,7 +151,7 @@ void ObjectKeys::finish() {
     const JsonMember& m = object_.members[i];
     const auto best = closest_key(m.key, known_);
     r_.error(m.key_offset,
-             "unknown key \"" + m.key + "\" in " + where_ +
+             "unknown key " + quoted_input(m.key, '"') + " in " + where_ +
                  (best ? " (did you mean \"" + *best + "\"?)" : " (expected one of " + quoted_list(known_) + ")"));
   }
 }
@@ -157,6 +160,8 @@ std::optional<std::string> closest_key(const std::string& key, const std::vector
   std::optional<std::string> best;
   std::size_t best_distance = 3;
   for (const std::string& k : known) {
+    // The distance is at least the difference in length: a long key costs nothing.
+    if (std::max(key.size(), k.size()) - std::min(key.size(), k.size()) >= best_distance) continue;
     const std::size_t d = edit_distance(key, k);
     if (d < best_distance) best_distance = d, best = k;
   }

@@ -8,6 +8,9 @@
 #include <utility>
 #include <vector>
 
+#include "base/quote.h"
+#include "document/format_limits.h"
+
 namespace orchid {
 namespace {
 
@@ -40,8 +43,8 @@ bool read_kind(FieldReader& r, ObjectKeys& keys, const JsonValue& v, Component& 
       c.kind = k;
       return true;
     }
-  r.error(kind->offset, "unknown kind \"" + kind->string +
-                            "\" (expected \"sepal\", \"petal\", \"labellum\", \"column\" or \"cutout\")");
+  r.error(kind->offset, "unknown kind " + quoted_input(kind->string, '"') +
+                            " (expected \"sepal\", \"petal\", \"labellum\", \"column\" or \"cutout\")");
   return false;
 }
 
@@ -61,12 +64,26 @@ bool read_three_strokes(FieldReader& r, ObjectKeys& keys, const JsonValue& v, bo
       continue;
     }
     if (auto st = r.stroke(*three[i], names[i])) {
-      if (st->points.size() < 2) r.error(three[i]->offset, std::string("\"") + names[i] + "\" needs at least 2 points");
+      if (st->points.size() < format::kMinThreeStrokePoints)
+        r.error(three[i]->offset, std::string("\"") + names[i] + "\" needs at least " +
+                                      std::to_string(format::kMinThreeStrokePoints) + " points");
       *strokes[i] = std::move(*st);
     }
   }
   c.surface = SurfaceKind::ThreeStroke;
   return true;
+}
+
+// Each point's first number in [lo, hi], or a problem at the point: an across curve's x
+// runs from the left edge (-1) to the right (1), an along curve's t from base (0) to tip.
+void check_curve_range(FieldReader& r, const Stroke& s, const char* key, const char* what, double lo, double hi) {
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+    if (!(s.points[i].x >= lo && s.points[i].x <= hi)) {
+      r.error(s.point_offsets[i], "point " + std::to_string(i) + " of \"" + key + "\" has " + what + " " +
+                                      message_number(s.points[i].x) + ", outside " + message_number(lo) + " to " +
+                                      message_number(hi));
+      return;  // one is enough to say what is wrong
+    }
 }
 
 // One modifier stroke (orchid paper 3.3, Fig. 2 right): across the part at a fraction
@@ -78,7 +95,10 @@ Modifier read_modifier(FieldReader& r, const JsonValue& mv) {
   const JsonValue *across = mk.take("across"), *curve = mk.take("curve"), *along = mk.take("along");
   if (along && !across && !curve) {
     mod.kind = Modifier::Kind::Along;
-    if (auto st = r.stroke(*along, "along")) mod.curve = st->points;
+    if (auto st = r.stroke(*along, "along")) {
+      check_curve_range(r, *st, "along", "t", format::kAlongMinT, format::kAlongMaxT);
+      mod.curve = st->points;
+    }
   } else if (across && curve && !along) {
     mod.kind = Modifier::Kind::Across;
     if (auto f = r.number(*across, "\"across\"")) {
@@ -87,12 +107,16 @@ Modifier read_modifier(FieldReader& r, const JsonValue& mv) {
       else
         r.error(across->offset, "\"across\" is a fraction along the axis, between 0 and 1");
     }
-    if (auto st = r.stroke(*curve, "curve")) mod.curve = st->points;
+    if (auto st = r.stroke(*curve, "curve")) {
+      check_curve_range(r, *st, "curve", "x", format::kAcrossMinX, format::kAcrossMaxX);
+      mod.curve = st->points;
+    }
   } else {
     r.error(mv.offset,
             "a modifier is either {\"across\": t, \"curve\": [[x, dz], ...]} or {\"along\": [[t, dz], ...]}");
   }
-  if (!mod.curve.empty() && mod.curve.size() < 2) r.error(mv.offset, "a modifier's curve needs at least 2 points");
+  if (!mod.curve.empty() && mod.curve.size() < format::kMinModifierPoints)
+    r.error(mv.offset, "a modifier's curve needs at least " + std::to_string(format::kMinModifierPoints) + " points");
   mk.finish();
   return mod;
 }
@@ -120,10 +144,11 @@ void read_ripple(FieldReader& r, const JsonValue& ripple, Component& c) {
     }
   if (const JsonValue* n = rk.take("count"))
     if (auto x = r.number(*n, "\"count\"")) {
-      if (std::floor(*x) == *x && *x >= 0 && *x <= 64)
+      if (std::floor(*x) == *x && *x >= 0 && *x <= format::kMaxRippleCount)
         c.ripple_count = static_cast<int>(*x);
       else
-        r.error(n->offset, "a ripple's \"count\" is a whole number from 0 to 64");
+        r.error(n->offset,
+                "a ripple's \"count\" is a whole number from 0 to " + std::to_string(format::kMaxRippleCount));
     }
   rk.finish();
 }
@@ -136,7 +161,9 @@ const JsonValue* read_profile(FieldReader& r, ObjectKeys& keys, bool kind_ok, Co
   if (profile) {
     if (kind_ok && c.kind != ComponentKind::Labellum) r.error(profile->offset, "a \"profile\" makes a labellum only");
     if (auto st = r.stroke(*profile, "profile")) {
-      if (st->points.size() < 3) r.error(profile->offset, "a \"profile\" needs at least 3 points");
+      if (st->points.size() < format::kMinProfilePoints)
+        r.error(profile->offset,
+                "a \"profile\" needs at least " + std::to_string(format::kMinProfilePoints) + " points");
       c.profile = std::move(*st);
     }
     c.surface = SurfaceKind::Profile;
@@ -194,10 +221,11 @@ void read_common_fields(FieldReader& r, ObjectKeys& keys, Component& c) {
   c.layer = default_layer(c.kind);
   if (const JsonValue* layer = keys.take("layer")) {
     if (auto l = r.number(*layer, "\"layer\"")) {
-      if (std::floor(*l) == *l && *l >= 0 && *l <= 15)  // 1.0 is a whole number, as in JSON Schema
+      if (std::floor(*l) == *l && *l >= 0 && *l <= format::kMaxLayer)  // 1.0 is a whole number, as in JSON Schema
         c.layer = static_cast<int>(*l);
       else
-        r.error(layer->offset, "\"layer\" must be a whole number from 0 (back) to 15 (front)");
+        r.error(layer->offset, "\"layer\" must be a whole number from 0 (back) to " +
+                                   std::to_string(format::kMaxLayer) + " (front)");
     }
   }
   if (const JsonValue* snap = keys.take("snap")) {

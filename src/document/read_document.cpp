@@ -8,7 +8,10 @@
 #include <memory>
 #include <utility>
 
+#include "base/quote.h"
+#include "base/utf8.h"
 #include "document/field_reader.h"
+#include "document/format_limits.h"
 #include "document/json_tree.h"
 #include "document/read_component.h"
 #include "document/read_operation.h"
@@ -16,15 +19,29 @@
 namespace orchid {
 namespace {
 
+// What is wrong with a "name", or "" when nothing is: it is 1 to kMaxNameChars
+// characters (code points, as JSON Schema counts them) of valid UTF-8 and has no
+// control character (U+0000 to U+001F, DEL).
+std::string name_problem(const std::string& name) {
+  if (auto bad = utf8_first_invalid(name)) return "\"name\" is not valid UTF-8 (at byte " + std::to_string(*bad) + ")";
+  const auto control = std::find_if(name.begin(), name.end(), [](char ch) {
+    return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7F;
+  });
+  if (control != name.end())
+    return "\"name\" has a control character (at byte " + std::to_string(control - name.begin()) + ")";
+  const std::size_t chars = utf8_length(name);
+  if (chars == 0 || chars > format::kMaxNameChars)
+    return "\"name\" must be 1 to " + std::to_string(format::kMaxNameChars) + " characters, not " +
+           std::to_string(chars);
+  return "";
+}
+
 // The "name", or else the file's stem, as a name for the glTF root node.
 std::string read_name(FieldReader& r, const JsonValue* name) {
   if (name && r.expect(*name, JsonValue::Type::String, "\"name\"")) {
-    const bool control = std::any_of(name->string.begin(), name->string.end(),
-                                     [](char ch) { return static_cast<unsigned char>(ch) < 0x20; });
-    if (name->string.empty() || name->string.size() > 128 || control)
-      r.error(name->offset, "\"name\" must be 1 to 128 characters with no control characters");
-    else
-      return name->string;
+    const std::string problem = name_problem(name->string);
+    if (problem.empty()) return name->string;
+    r.error(name->offset, problem);
   }
   const std::string& path = r.source()->path();
   std::string stem = path.substr(path.find_last_of('/') + 1);
@@ -43,7 +60,7 @@ Units read_units(FieldReader& r, const JsonValue& units) {
     if (units.string == n) out = u, found = true;
   r.set_units(out);
   if (!found)
-    r.error(units.offset, "unknown units \"" + units.string + "\" (expected \"mm\", \"cm\", \"m\" or \"px\")");
+    r.error(units.offset, "unknown units " + quoted_input(units.string, '"') + " (expected \"mm\", \"cm\", \"m\" or \"px\")");
   return out;
 }
 
@@ -66,7 +83,7 @@ std::vector<Component> read_components(FieldReader& r, const JsonValue& componen
         const auto first = r.source()->line_column(other.offset);
         r.set_component(c->id);
         r.error(components.items[i].offset,
-                "duplicate id \"" + c->id + "\" (first used at line " + std::to_string(first.line) + ")");
+                "duplicate id " + quoted_input(c->id, '"') + " (first used at line " + std::to_string(first.line) + ")");
         r.set_component("");
       }
     out.push_back(std::move(*c));
@@ -83,7 +100,7 @@ std::optional<Document> read_root(FieldReader& r, const JsonValue& root) {
   if (!format) {
     r.error(root.offset, "the document needs \"format\": \"orchid/1\"");
   } else if (r.expect(*format, JsonValue::Type::String, "\"format\"") && format->string != "orchid/1") {
-    r.error(format->offset, "unsupported format \"" + format->string + "\" (this version reads \"orchid/1\")");
+    r.error(format->offset, "unsupported format " + quoted_input(format->string, '"') + " (this version reads \"orchid/1\")");
   }
   doc.name = read_name(r, keys.take("name"));
   if (const JsonValue* units = keys.take("units")) doc.units = read_units(r, *units);
@@ -108,7 +125,7 @@ std::optional<std::vector<Operation>> read_ops_root(FieldReader& r, const JsonVa
   if (!format)
     r.error(root.offset, "an operations file needs \"format\": \"orchid-ops/1\"");
   else if (r.expect(*format, JsonValue::Type::String, "\"format\"") && format->string != "orchid-ops/1")
-    r.error(format->offset, "unsupported format \"" + format->string + "\" (an operations file is \"orchid-ops/1\")");
+    r.error(format->offset, "unsupported format " + quoted_input(format->string, '"') + " (an operations file is \"orchid-ops/1\")");
   std::vector<Operation> ops;
   if (const JsonValue* list = keys.take("operations"))
     ops = read_operations(r, *list);

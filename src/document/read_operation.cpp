@@ -8,6 +8,9 @@
 #include <string>
 #include <utility>
 
+#include "base/quote.h"
+#include "document/format_limits.h"
+
 namespace orchid {
 namespace {
 
@@ -64,7 +67,7 @@ FoldOp read_fold(FieldReader& r, ObjectKeys& keys, const JsonValue& body, std::o
       else if (law->string == "isometric")
         fold.law = FoldLaw::Isometric;
       else
-        r.error(law->offset, "\"law\" must be \"linear\" or \"isometric\", not \"" + law->string + "\"");
+        r.error(law->offset, "\"law\" must be \"linear\" or \"isometric\", not " + quoted_input(law->string, '"'));
     }
   }
   return fold;
@@ -78,7 +81,7 @@ CreaseOp read_crease(FieldReader& r, ObjectKeys& keys, const JsonValue& body, st
     crease.line_offset = line->offset;
     if (auto s = r.stroke(*line, "line")) {
       crease.line = s->points;
-      if (crease.line.size() > 2)
+      if (crease.line.size() > format::kCreaseLinePoints)
         r.error(line->offset,
                 "a curved crease (a \"line\" of more than 2 points) is not supported by this version of orchidc yet");
       else if (crease.line.size() < 2 || crease.line[0] == crease.line[1])
@@ -120,10 +123,11 @@ std::optional<Operation> read_shaping(FieldReader& r, const JsonMember& m, std::
   std::optional<double> angle;
   if (const JsonValue* a = keys.take("angle")) {
     if (auto deg = r.number(*a, "\"angle\"")) {
-      if (std::fabs(*deg) <= 360)
+      if (std::fabs(*deg) <= format::kMaxTurnDegrees)
         angle = *deg;
       else
-        r.error(a->offset, "\"angle\" must be between -360 and 360 degrees");
+        r.error(a->offset, "\"angle\" must be between " + message_number(-format::kMaxTurnDegrees) + " and " +
+                               message_number(format::kMaxTurnDegrees) + " degrees");
     }
   }
   if (is_fold)
@@ -139,8 +143,8 @@ std::optional<Operation> read_shaping(FieldReader& r, const JsonMember& m, std::
 // A rotate's yaw and pitch, or its trackball drag.
 RotateOp read_rotate(FieldReader& r, ObjectKeys& keys, const JsonValue& body) {
   RotateOp rotate;
-  const bool yaw = read_degrees(r, keys, "yaw", rotate.yaw, -360, 360);
-  const bool pitch = read_degrees(r, keys, "pitch", rotate.pitch, -360, 360);
+  const bool yaw = read_degrees(r, keys, "yaw", rotate.yaw, -format::kMaxTurnDegrees, format::kMaxTurnDegrees);
+  const bool pitch = read_degrees(r, keys, "pitch", rotate.pitch, -format::kMaxTurnDegrees, format::kMaxTurnDegrees);
   const JsonValue* t = keys.take("trackball");
   if (!t) {
     if (!yaw && !pitch) r.error(body.offset, "a rotate needs \"yaw\", \"pitch\" (degrees) or a \"trackball\" drag");
@@ -180,8 +184,8 @@ ArrangeOp read_arrange(FieldReader& r, ObjectKeys& keys, const JsonValue& body) 
   } else {
     r.error(body.offset, "an arrange needs the \"petal\" to place beside the sepals");
   }
-  read_degrees(r, keys, "sepals", arrange.sepal_angle, 0, 180);
-  read_degrees(r, keys, "petals", arrange.petal_angle, 0, 180);
+  read_degrees(r, keys, "sepals", arrange.sepal_angle, 0, format::kMaxArrangeDegrees);
+  read_degrees(r, keys, "petals", arrange.petal_angle, 0, format::kMaxArrangeDegrees);
   return arrange;
 }
 
@@ -233,7 +237,7 @@ std::optional<Operation> read_operation(FieldReader& r, const JsonValue& v, std:
   if (m.key == "rotate" || m.key == "mirror" || m.key == "arrange") return read_pose(r, m, index);
   if (m.key == "fold" || m.key == "crease") return read_shaping(r, m, v.offset, index);
   r.error(m.key_offset,
-          "unknown operation \"" + m.key + "\" (expected \"fold\", \"crease\", \"rotate\", \"mirror\" or \"arrange\")");
+          "unknown operation " + quoted_input(m.key, '"') + " (expected \"fold\", \"crease\", \"rotate\", \"mirror\" or \"arrange\")");
   return std::nullopt;
 }
 

@@ -5,6 +5,9 @@
 #include <set>
 #include <variant>
 
+#include "base/quote.h"
+#include "document/format_limits.h"
+
 namespace orchid {
 namespace {
 
@@ -12,7 +15,7 @@ namespace {
 std::string some_ids(const PartNames& names) {
   std::string ids;
   const std::size_t shown = std::min<std::size_t>(names.parts.size(), 12);
-  for (std::size_t i = 0; i < shown; ++i) ids += (i ? ", '" : "'") + names.parts[i].first + "'";
+  for (std::size_t i = 0; i < shown; ++i) ids += (i ? ", " : "") + quoted_input(names.parts[i].first);
   if (names.parts.size() > shown) ids += " and " + std::to_string(names.parts.size() - shown) + " more";
   return ids;
 }
@@ -33,11 +36,11 @@ class NameCheck {
     if (op.shapes()) {
       if (subject->made_by)
         refuse(op, op.component_offset,
-               "'" + op.component + "' is a copy of '" + subject->source + "': fold or crease '" + subject->source +
-                   "' before it is copied, and the copy has the fold too");
+               quoted_input(op.component) + " is a copy of " + quoted_input(subject->source) + ": fold or crease " +
+                   quoted_input(subject->source) + " before it is copied, and the copy has the fold too");
       else if (copied_.count(op.component))
         refuse(op, op.component_offset,
-               "'" + op.component + "' was copied by an earlier mirror or arrange: list its folds and creases "
+               quoted_input(op.component) + " was copied by an earlier mirror or arrange: list its folds and creases "
                "before that, so the copies have them too");
     } else if (const auto* mirror = std::get_if<MirrorOp>(&op.action)) {
       const Origin source = *subject;
@@ -52,7 +55,7 @@ class NameCheck {
       }
       const Origin petal_origin = *petal;
       const std::array<std::string, 3> ids = arrange_copy_ids(op, *arrange);
-      const std::string why = "an arrange names its copies '" + ids[0] + "', '" + ids[1] + "' and '" + ids[2] + "', but ";
+      const std::string why = "an arrange names its copies " + quoted_input(ids[0]) + ", " + quoted_input(ids[1]) + " and " + quoted_input(ids[2]) + ", but ";
       make(op, ids[0], op.component_offset, sepal, why);
       make(op, ids[1], op.component_offset, sepal, why);
       make(op, ids[2], arrange->petal_offset, petal_origin, why);
@@ -79,7 +82,7 @@ class NameCheck {
   Origin* known(const Operation& op, const std::string& id, std::size_t at) {
     if (Origin* o = find(id)) return o;
     const bool copies = names_.parts.size() > doc_.components.size();
-    refuse(op, at, "no component " + std::string(copies ? "or copy " : "") + "'" + id + "' " +
+    refuse(op, at, "no component " + std::string(copies ? "or copy " : "") + quoted_input(id) + " " +
                        (copies ? "by this operation (there are " : "in the document (it has ") + some_ids(names_) + ")");
     return nullptr;
   }
@@ -87,8 +90,9 @@ class NameCheck {
   // A copy of `source` named `id`. `why` says where the copy's id comes from, for an
   // arrange, which names its own.
   void make(const Operation& op, const std::string& id, std::size_t at, const Origin& source, const std::string& why) {
-    if (find(id)) return refuse(op, at, why + "there is already a component '" + id + "'");
-    if (!is_component_id(id)) return refuse(op, at, why + "'" + id + "' is longer than an id may be (64 characters): shorten the part's id");
+    if (find(id)) return refuse(op, at, why + "there is already a component " + quoted_input(id));
+    if (!is_component_id(id)) return refuse(op, at, why + quoted_input(id) + " is longer than an id may be (" + std::to_string(format::kMaxIdChars) +
+                                      " characters): shorten the part's id");
     if (names_.parts.size() >= kMaxParts)
       return refuse(op, at, "a flower has at most " + std::to_string(kMaxParts) + " parts, copies included");
     copied_.insert(source.source);
@@ -106,7 +110,8 @@ class NameCheck {
 }  // namespace
 
 std::array<std::string, 3> arrange_copy_ids(const Operation& op, const ArrangeOp& arrange) {
-  return {op.component + "-left", op.component + "-right", arrange.petal + "-mirror"};
+  return {op.component + std::string(format::kLeftSuffix), op.component + std::string(format::kRightSuffix),
+          arrange.petal + std::string(format::kMirrorSuffix)};
 }
 
 std::optional<PartNames> check_names(const Document& doc, const std::vector<const Operation*>& all, Problems& problems) {

@@ -128,5 +128,40 @@ TEST(ReadComponent, SaysWhichMaterialFeaturesAreNotSupportedYet) {
             std::string::npos);
 }
 
+// A sepal with the one modifier `modifier`.
+std::string sepal_with(const std::string& modifier) {
+  return R"({"id": "s", "kind": "sepal", "axis": [[0, 4], [0, 40]], "left": [[0, 4], [-9, 20], [0, 40]],
+    "right": [[0, 4], [9, 20], [0, 40]], "modifiers": [)" + modifier + "]}";
+}
+
+TEST(ReadComponent, RefusesAnAcrossCurveOutsideTheEdgesAtItsPoint) {
+  JsonText edges(sepal_with(R"({"across": 0.5, "curve": [[-1, 2], [0, 0], [1, 2]]})"));
+  EXPECT_TRUE(read(edges));
+  EXPECT_EQ(only_problem(sepal_with(R"({"across": 0.5, "curve": [[-1, 2], [0, 0], [1.5, 2]]})")),
+            "test.json:2:99: error: component 's': point 2 of \"curve\" has x 1.5, outside -1 to 1");
+  EXPECT_NE(only_problem(sepal_with(R"({"across": 0.5, "curve": [[-1.01, 2], [1, 2]]})")).find("x -1.01, outside"),
+            std::string::npos);
+}
+
+TEST(ReadComponent, RefusesAnAlongCurveOutsideBaseAndTipAtItsPoint) {
+  JsonText ends(sepal_with(R"({"along": [[0, 0], [0.7, 3], [1, 1]]})"));
+  EXPECT_TRUE(read(ends));
+  EXPECT_EQ(only_problem(sepal_with(R"({"along": [[-0.5, 0], [1, 1]]})")),
+            "test.json:2:67: error: component 's': point 0 of \"along\" has t -0.5, outside 0 to 1");
+  EXPECT_NE(only_problem(sepal_with(R"({"along": [[0, 0], [1.01, 1]]})")).find("t 1.01, outside 0 to 1"),
+            std::string::npos);
+}
+
+TEST(ReadComponent, QuotesAndCutsAnEchoedKindOrColour) {
+  const std::string kind = only_problem(R"({"id": "a", "kind": "\u001b[2J\u0007)" + std::string(5000, 'k') +
+                                        R"(", "outline": [[0, 0], [1, 0], [0, 1]]})");
+  EXPECT_NE(kind.find("unknown kind \"\\x1b[2J\\x07kkk"), std::string::npos) << kind;
+  EXPECT_NE(kind.find("\"... (5005 bytes)"), std::string::npos) << kind;
+  EXPECT_LT(kind.size(), 400u);
+  const std::string colour = only_problem(
+      R"({"id": "a", "kind": "cutout", "outline": [[0, 0], [1, 0], [0, 1]], "material": {"color": "#\u009b31m"}})");
+  EXPECT_NE(colour.find("not \"#\\u009b31m\""), std::string::npos) << colour;
+}
+
 }  // namespace
 }  // namespace orchid

@@ -182,5 +182,44 @@ TEST(ReadOpsFile, RefusesAnotherFormatOrAFileWithoutOperations) {
   EXPECT_EQ(problems.list()[2].message, "unknown key \"operation\" in an operations file (did you mean \"operations\"?)");
 }
 
+// The one problem of a document named `name` (a JSON string's contents), or "" if none.
+std::string name_problem(const std::string& name) {
+  Problems problems;
+  test::read(R"({"format": "orchid/1", "name": ")" + name +
+                 R"(", "components": [{"id": "m", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}]})",
+             problems);
+  return problems.empty() ? "" : problems.list()[0].message;
+}
+
+std::string repeated(const std::string& s, int n) {
+  std::string out;
+  for (int i = 0; i < n; ++i) out += s;
+  return out;
+}
+
+TEST(ReadDocument, CountsTheNameInCharactersNotBytes) {
+  EXPECT_EQ(name_problem(repeated("\u00e9", 128)), "");  // 256 bytes
+  EXPECT_EQ(name_problem(repeated("\u00e9", 65)), "");   // 130 bytes
+  EXPECT_EQ(name_problem(repeated("\\ud83c\\udf38", 128)), "");  // 512 bytes
+  EXPECT_EQ(name_problem(repeated("\u00e9", 129)), "\"name\" must be 1 to 128 characters, not 129");
+  EXPECT_EQ(name_problem(""), "\"name\" must be 1 to 128 characters, not 0");
+}
+
+TEST(ReadDocument, RefusesControlCharactersInTheNameWithTheirPlace) {
+  EXPECT_EQ(name_problem("ab\\u0007"), "\"name\" has a control character (at byte 2)");
+  EXPECT_EQ(name_problem("\\u007f"), "\"name\" has a control character (at byte 0)");
+  EXPECT_EQ(name_problem("tab\\there"), "\"name\" has a control character (at byte 3)");
+}
+
+TEST(ReadDocument, QuotesAndCutsEchoedUnitsAndIds) {
+  const Problem units = test::only_read(R"({"format": "orchid/1", "units": "\u001b]0;x\u0007", "components": [
+    {"id": "m", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}]})");
+  EXPECT_EQ(units.message, "unknown units \"\\x1b]0;x\\x07\" (expected \"mm\", \"cm\", \"m\" or \"px\")");
+  const Problem id = test::only_read(R"({"format": "orchid/1", "components": [
+    {"id": ")" + std::string(100000, 'i') + R"(", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}]})");
+  EXPECT_EQ(id.message, "\"id\" must be 1 to 64 letters, digits, '_' or '-', not \"" + std::string(64, 'i') +
+                            "\"... (100000 bytes)");
+}
+
 }  // namespace
 }  // namespace orchid

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "document/document.h"
+#include "document/format_limits.h"
 #include "document/read_document.h"
 
 namespace orchid {
@@ -105,6 +106,39 @@ TEST(JsonSchema, NameLengthIsTheReaders) {
   EXPECT_TRUE(reader_accepts("", "\"name\": \"" + std::string(longest, 'n') + "\","));
   EXPECT_FALSE(reader_accepts("", "\"name\": \"" + std::string(longest + 1, 'n') + "\","));
   EXPECT_FALSE(reader_accepts("", "\"name\": \"\","));
+}
+
+TEST(JsonSchema, FillsEveryPlaceholderWithTheReadersOwnLimit) {
+  EXPECT_EQ(json_schema().find('@'), std::string_view::npos);
+  const nlohmann::json s = schema();
+  const nlohmann::json component = defs(s, "component").at("properties");
+  EXPECT_EQ(component.at("ripple").at("properties").at("count").at("maximum"), format::kMaxRippleCount);
+  EXPECT_EQ(component.at("layer").at("maximum"), format::kMaxLayer);
+  EXPECT_EQ(component.at("profile").at("minItems"), format::kMinProfilePoints);
+  EXPECT_EQ(defs(s, "document").at("properties").at("name").at("maxLength"), format::kMaxNameChars);
+  EXPECT_EQ(defs(s, "stroke").at("maxItems").get<std::size_t>(), ReadLimits{}.max_stroke_points);
+  const nlohmann::json fold = defs(s, "operation").at("properties").at("fold").at("properties");
+  EXPECT_EQ(fold.at("angle").at("minimum"), -format::kMaxTurnDegrees);
+  EXPECT_EQ(fold.at("angle").at("maximum"), format::kMaxTurnDegrees);
+  const nlohmann::json x = defs(s, "across_point").at("prefixItems")[0];
+  EXPECT_EQ(x.at("minimum"), format::kAcrossMinX);
+  EXPECT_EQ(x.at("maximum"), format::kAcrossMaxX);
+  const nlohmann::json t = defs(s, "along_point").at("prefixItems")[0];
+  EXPECT_EQ(t.at("minimum"), format::kAlongMinT);
+  EXPECT_EQ(t.at("maximum"), format::kAlongMaxT);
+}
+
+TEST(JsonSchema, RippleCountIsTheReaders) {
+  const int hi = defs(schema(), "component").at("properties").at("ripple").at("properties").at("count").at("maximum");
+  auto lip = [&](int count) {
+    Problems p;
+    return read_document(SourceFile("f.json", R"({"format": "orchid/1", "components": [{"id": "l", "kind": "labellum",
+        "profile": [[-8, -3], [0, -20], [8, -3]], "ripple": {"height": 1, "count": )" + std::to_string(count) + "}}]}"),
+                         p)
+        .has_value();
+  };
+  EXPECT_TRUE(lip(hi));
+  EXPECT_FALSE(lip(hi + 1));
 }
 
 }  // namespace
