@@ -136,6 +136,13 @@ expect_exit "an operation on a hostile unknown part is a data error" 65 "$orchid
 no_control_bytes "$tmp/err" && [ "$(wc -c <"$tmp/err")" -lt 1000 ] &&
   grep -qF "component '\x1b[31m\x07\x1b]0;pwned\x07\x0aline\u009byyy" "$tmp/err" &&
   ok "the unknown part's name is escaped and cut where the flower echoes it" || bad "unknown part echoed: $(head -c 600 "$tmp/err" | cat -v)"
+printf '{"format": "orchid/1", "name": "ab\xff\xfe\x1b[2J"}' >"$tmp/not-utf8.json"
+expect_exit "a document that is not UTF-8 is a data error" 65 "$orchidc" check "$tmp/not-utf8.json"
+no_control_bytes "$tmp/err" && ! LC_ALL=C grep -q $'\xff' "$tmp/err" && grep -qF '\xff' "$tmp/err" &&
+  ok "the parser's message shows the bytes that are not UTF-8 escaped" || bad "parser message: $(cat -v "$tmp/err")"
+python3 -c 'import sys; k = "k" * (1 << 20); open(sys.argv[1], "w").write("{\"%s\": 1, \"%s\": 2}" % (k, k))' "$tmp/dup.json"
+expect_exit "a 1 MB duplicate key is a data error" 65 "$orchidc" check "$tmp/dup.json"
+[ "$(wc -c <"$tmp/err")" -lt 5000 ] && ok "a message never passes a few kilobytes" || bad "the duplicate key message is $(wc -c <"$tmp/err") bytes"
 expect_exit "an unknown command of hostile bytes is a usage error" 64 "$orchidc" $'bu\x1b[2J\xff\x07ild'
 no_control_bytes "$tmp/err" && grep -qF "unknown command 'bu\x1b[2J\xff\x07ild'" "$tmp/err" &&
   ok "the unknown command is echoed escaped" || bad "unknown command echoed: $(cat -v "$tmp/err")"

@@ -26,13 +26,13 @@ int rank(ProblemKind k) {
 std::string format_problem(const Problem& p) {
   std::string out;
   if (!p.file.empty()) {
-    out += p.file + ":";
+    out += printable(p.file, kQuotedPathChars) + ":";
     if (p.line > 0) out += std::to_string(p.line) + ":" + std::to_string(p.column) + ":";
     out += " ";
   }
   out += "error: ";
   if (!p.component.empty()) out += "component " + quoted_input(p.component) + ": ";
-  out += p.message;
+  out += printable(p.message);  // escaped again, in case some text reached it unquoted
   return out;
 }
 

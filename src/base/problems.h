@@ -30,7 +30,9 @@ struct Problem {
 };
 
 // "FILE:LINE:COL: error: component 'ID': MESSAGE", leaving out what is unknown; the
-// id quoted and cut (base/quote.h), since it may be any text of the input.
+// id quoted and cut (base/quote.h), since it may be any text of the input, and the
+// file and message made printable: no control character or invalid UTF-8 reaches a
+// terminal, and no message passes kMessageChars characters.
 std::string format_problem(const Problem& p);
 
 // A number for a message: three significant digits ("1e-05", "0.25", "2e+06").

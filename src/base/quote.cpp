@@ -22,17 +22,16 @@ void append_hex(std::string& out, const char* form, unsigned value) {
   out += buf;
 }
 
-}  // namespace
-
-std::string quoted_input(std::string_view text, char quote, std::size_t max_chars) {
-  std::string out(1, quote);
-  std::size_t i = 0, chars = 0;
-  for (; i < text.size() && chars < max_chars; ++chars) {
+// Up to `max_chars` characters of `text` appended to `out`, escaped; `quote` (0 for
+// none) and the backslash escaped too when `quote` is given. The bytes of `text` used.
+std::size_t append_escaped(std::string& out, std::string_view text, char quote, std::size_t max_chars) {
+  std::size_t i = 0;
+  for (std::size_t chars = 0; i < text.size() && chars < max_chars; ++chars) {
     const Utf8Char c = utf8_char_at(text, i);
     const auto byte = static_cast<unsigned char>(text[i]);
-    if (!c.valid || c.code_point < 0x20 || c.code_point == 0x7F || byte == static_cast<unsigned char>(quote))
+    if (!c.valid || c.code_point < 0x20 || c.code_point == 0x7F || (quote && byte == static_cast<unsigned char>(quote)))
       append_hex(out, "\\x%02x", byte);
-    else if (byte == '\\')
+    else if (quote && byte == '\\')
       out += "\\\\";
     else if (acts_unseen(c.code_point))
       append_hex(out, "\\u%04x", static_cast<unsigned>(c.code_point));
@@ -40,8 +39,25 @@ std::string quoted_input(std::string_view text, char quote, std::size_t max_char
       out.append(text.substr(i, c.size));
     i += c.size;
   }
+  return i;
+}
+
+std::string cut_note(std::string_view text) { return "... (" + std::to_string(text.size()) + " bytes)"; }
+
+}  // namespace
+
+std::string quoted_input(std::string_view text, char quote, std::size_t max_chars) {
+  std::string out(1, quote);
+  const std::size_t used = append_escaped(out, text, quote, max_chars);
   out += quote;
-  if (i < text.size()) out += "... (" + std::to_string(text.size()) + " bytes)";
+  if (used < text.size()) out += cut_note(text);
+  return out;
+}
+
+std::string printable(std::string_view text, std::size_t max_chars) {
+  std::string out;
+  const std::size_t used = append_escaped(out, text, 0, max_chars);
+  if (used < text.size()) out += cut_note(text);
   return out;
 }
 

@@ -26,4 +26,11 @@ inline constexpr std::size_t kQuotedPathChars = 4096;
 // std::string argument, argument-dependent lookup would pick std::quoted of <iomanip>.)
 std::string quoted_input(std::string_view text, char quote = '\'', std::size_t max_chars = kQuotedChars);
 
+// A whole message (or a file name) as it may be printed: escaped as quoted_input does
+// but for the quote and the backslash, which are kept (a message holds quoted_input's
+// escapes already), and cut past `max_chars` characters with "... (N bytes)". The
+// last guard of format_problem, for text that reached a message unquoted.
+inline constexpr std::size_t kMessageChars = 4096;
+std::string printable(std::string_view text, std::size_t max_chars = kMessageChars);
+
 }  // namespace orchid

@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "base/quote.h"
+
 namespace orchid {
 namespace {
 
@@ -91,6 +93,13 @@ TEST(Problems, WorstCountsProblemsPastTheCap) {
   // A lesser kind dropped later does not hide the worse one dropped before it.
   p.add({ProblemKind::CannotCreate, "c", 0, 0, "", "cannot create"});
   EXPECT_EQ(p.worst(), ProblemKind::CannotOpen);
+}
+
+TEST(FormatProblem, NeverPrintsARawControlByteOrAnEndlessLine) {
+  EXPECT_EQ(format_problem({ProblemKind::BadInput, "f\x1b.json", 1, 2, "a\x07", "bad \xff byte"}),
+            "f\\x1b.json:1:2: error: component 'a\\x07': bad \\xff byte");
+  const std::string message = format_problem({ProblemKind::BadInput, "f.json", 0, 0, "", std::string(1 << 20, 'k')});
+  EXPECT_LT(message.size(), kMessageChars + 100);
 }
 
 }  // namespace

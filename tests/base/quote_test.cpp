@@ -78,5 +78,11 @@ TEST(Quoted, StaysShortAndHarmlessWhateverTheInput) {
   EXPECT_EQ(q.find('\xff'), std::string::npos);
 }
 
+TEST(Printable, EscapesWhatActsOnATerminalButKeepsQuotesAndEscapes) {
+  EXPECT_EQ(printable("unknown key \"\\x1b\" in 'a'"), "unknown key \"\\x1b\" in 'a'");
+  EXPECT_EQ(printable("last read: '\"ab\xff\x1b"), "last read: '\"ab\\xff\\x1b");
+  EXPECT_EQ(printable(std::string(5000, 'm')), std::string(kMessageChars, 'm') + "... (5000 bytes)");
+}
+
 }  // namespace
 }  // namespace orchid
