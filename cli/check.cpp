@@ -1,6 +1,7 @@
 // orchidc check DOC: validate only; every problem is printed, nothing is written.
 #include <cstdio>
 
+#include "base/quote.h"
 #include "commands.h"
 #include "load_flower.h"
 #include "report.h"
@@ -12,7 +13,7 @@ int run_check(const CheckArgs& args) {
   auto flower = load_flower(args.document, args.ops, problems);
   const int code = report(problems);
   if (code == kOk && flower)
-    std::printf("%s: ok (%zu component%s)\n", args.document.c_str(), flower->parts.size(),
+    std::printf("%s: ok (%zu component%s)\n", printable(args.document, kQuotedPathChars).c_str(), flower->parts.size(),
                 flower->parts.size() == 1 ? "" : "s");
   return code;
 }

@@ -161,7 +161,8 @@ int parse_and_run(CLI::App& app, int argc, char** argv, const int& exit_code) {
     std::fprintf(stderr, "orchidc: error: out of memory\n");
     return kInternal;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "orchidc: internal error (a bug in orchidc, please report it): %s\n", e.what());
+    std::fprintf(stderr, "orchidc: internal error (a bug in orchidc, please report it): %s\n",
+                 orchid::printable(e.what()).c_str());
     return kInternal;
   }
   return exit_code;
@@ -176,6 +177,12 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("orchidc ") + orchid::kOrchidVersion);
   app.require_subcommand(1);
   app.fallthrough(false);
+  // CLI11's usage errors echo option values raw: escape and cut them (DESIGN.md section 5).
+  // Subcommands copy this from the app when they are made, below.
+  app.failure_message([](const CLI::App* a, const CLI::Error& e) {
+    const std::string what = e.what(), text = CLI::FailureMessage::simple(a, e);
+    return orchid::printable(what) + text.substr(what.size());
+  });
 
   int exit_code = kOk;
   add_build(app, exit_code);

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "base/quote.h"
 #include "render/povray.h"
 
 namespace orchid::cli {
@@ -12,7 +13,7 @@ std::optional<std::string> render_png(const std::string& scene, const PovOptions
   render.width = pov.width, render.height = pov.height, render.quality = pov.quality;
   render.timeout_seconds = timeout_seconds;
   const RenderResult r = render_pov(scene, render, problems);
-  for (const std::string& w : r.warnings) std::fprintf(stderr, "orchidc: warning: POV-Ray: %s\n", w.c_str());
+  for (const std::string& w : r.warnings) std::fprintf(stderr, "orchidc: warning: POV-Ray: %s\n", printable(w).c_str());
   return r.png;
 }
 

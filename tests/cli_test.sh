@@ -146,6 +146,8 @@ expect_exit "a 1 MB duplicate key is a data error" 65 "$orchidc" check "$tmp/dup
 expect_exit "an unknown command of hostile bytes is a usage error" 64 "$orchidc" $'bu\x1b[2J\xff\x07ild'
 no_control_bytes "$tmp/err" && grep -qF "unknown command 'bu\x1b[2J\xff\x07ild'" "$tmp/err" &&
   ok "the unknown command is echoed escaped" || bad "unknown command echoed: $(cat -v "$tmp/err")"
+expect_exit "a hostile number option is a usage error" 64 "$orchidc" render "$sample" -o "$tmp/v.png" --timeout $'\x1b[2J\x07'
+no_control_bytes "$tmp/err" && grep -qF 'Run with --help' "$tmp/err" && ok "CLI11's own message echoes the value escaped" || bad "CLI11 echoed: $(cat -v "$tmp/err")"
 expect_exit "a hostile --view is a usage error" 64 "$orchidc" render "$sample" -o "$tmp/v.png" --view "$(printf 'v\033[2J%.0s' $(seq 5000))"
 no_control_bytes "$tmp/err" && [ "$(wc -c <"$tmp/err")" -lt 1000 ] && ok "a hostile option value is echoed escaped and cut" || bad "--view echoed: $(head -c 600 "$tmp/err" | cat -v)"
 
