@@ -12,8 +12,8 @@ namespace {
 // Valid characters that are invisible yet act on a terminal (C1 controls such as CSI,
 // U+009B) or on the order text is shown in (the "Trojan source" controls).
 bool acts_unseen(char32_t cp) {
-  return (cp >= 0x80 && cp <= 0x9F) || cp == 0x061C || cp == 0x200E || cp == 0x200F ||
-         (cp >= 0x2028 && cp <= 0x202E) || (cp >= 0x2066 && cp <= 0x2069) || cp == 0xFEFF;
+  return (cp >= 0x80 && cp <= 0x9F) || cp == 0x061C || cp == 0x200E || cp == 0x200F || (cp >= 0x2028 && cp <= 0x202E) ||
+         (cp >= 0x2066 && cp <= 0x2069) || cp == 0xFEFF;
 }
 
 void append_hex(std::string& out, const char* form, unsigned value) {

@@ -15,10 +15,14 @@ Utf8Char utf8_char_at(std::string_view text, std::size_t at) {
   if (lead < 0x80) return {lead, 1, true};
   std::size_t size = 0;
   char32_t cp = 0, min = 0;
-  if ((lead & 0xE0) == 0xC0) size = 2, cp = lead & 0x1F, min = 0x80;
-  else if ((lead & 0xF0) == 0xE0) size = 3, cp = lead & 0x0F, min = 0x800;
-  else if ((lead & 0xF8) == 0xF0) size = 4, cp = lead & 0x07, min = 0x10000;
-  else return invalid;  // a continuation byte, or 0xF8 and above
+  if ((lead & 0xE0) == 0xC0)
+    size = 2, cp = lead & 0x1F, min = 0x80;
+  else if ((lead & 0xF0) == 0xE0)
+    size = 3, cp = lead & 0x0F, min = 0x800;
+  else if ((lead & 0xF8) == 0xF0)
+    size = 4, cp = lead & 0x07, min = 0x10000;
+  else
+    return invalid;  // a continuation byte, or 0xF8 and above
   if (text.size() - at < size) return invalid;
   for (std::size_t i = 1; i < size; ++i) {
     const auto b = static_cast<unsigned char>(text[at + i]);

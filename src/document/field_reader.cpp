@@ -122,8 +122,8 @@ std::optional<Color> FieldReader::color(const JsonValue& v) {
 std::optional<std::string> FieldReader::component_id(const JsonValue& v, const std::string& what) {
   if (!expect(v, JsonValue::Type::String, what)) return std::nullopt;
   if (!is_component_id(v.string)) {
-    error(v.offset, what + " must be 1 to " + std::to_string(format::kMaxIdChars) + " letters, digits, '_' or '-', not " +
-                        quoted_input(v.string, '"'));
+    error(v.offset, what + " must be 1 to " + std::to_string(format::kMaxIdChars) +
+                        " letters, digits, '_' or '-', not " + quoted_input(v.string, '"'));
     return std::nullopt;
   }
   return v.string;

@@ -224,8 +224,8 @@ void read_common_fields(FieldReader& r, ObjectKeys& keys, Component& c) {
       if (std::floor(*l) == *l && *l >= 0 && *l <= format::kMaxLayer)  // 1.0 is a whole number, as in JSON Schema
         c.layer = static_cast<int>(*l);
       else
-        r.error(layer->offset, "\"layer\" must be a whole number from 0 (back) to " +
-                                   std::to_string(format::kMaxLayer) + " (front)");
+        r.error(layer->offset,
+                "\"layer\" must be a whole number from 0 (back) to " + std::to_string(format::kMaxLayer) + " (front)");
     }
   }
   if (const JsonValue* snap = keys.take("snap")) {

@@ -24,9 +24,8 @@ namespace {
 // control character (U+0000 to U+001F, DEL).
 std::string name_problem(const std::string& name) {
   if (auto bad = utf8_first_invalid(name)) return "\"name\" is not valid UTF-8 (at byte " + std::to_string(*bad) + ")";
-  const auto control = std::find_if(name.begin(), name.end(), [](char ch) {
-    return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7F;
-  });
+  const auto control = std::find_if(name.begin(), name.end(),
+                                    [](char ch) { return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7F; });
   if (control != name.end())
     return "\"name\" has a control character (at byte " + std::to_string(control - name.begin()) + ")";
   const std::size_t chars = utf8_length(name);
@@ -60,7 +59,8 @@ Units read_units(FieldReader& r, const JsonValue& units) {
     if (units.string == n) out = u, found = true;
   r.set_units(out);
   if (!found)
-    r.error(units.offset, "unknown units " + quoted_input(units.string, '"') + " (expected \"mm\", \"cm\", \"m\" or \"px\")");
+    r.error(units.offset,
+            "unknown units " + quoted_input(units.string, '"') + " (expected \"mm\", \"cm\", \"m\" or \"px\")");
   return out;
 }
 
@@ -82,8 +82,8 @@ std::vector<Component> read_components(FieldReader& r, const JsonValue& componen
       if (other.id == c->id) {
         const auto first = r.source()->line_column(other.offset);
         r.set_component(c->id);
-        r.error(components.items[i].offset,
-                "duplicate id " + quoted_input(c->id, '"') + " (first used at line " + std::to_string(first.line) + ")");
+        r.error(components.items[i].offset, "duplicate id " + quoted_input(c->id, '"') + " (first used at line " +
+                                                std::to_string(first.line) + ")");
         r.set_component("");
       }
     out.push_back(std::move(*c));
@@ -100,7 +100,8 @@ std::optional<Document> read_root(FieldReader& r, const JsonValue& root) {
   if (!format) {
     r.error(root.offset, "the document needs \"format\": \"orchid/1\"");
   } else if (r.expect(*format, JsonValue::Type::String, "\"format\"") && format->string != "orchid/1") {
-    r.error(format->offset, "unsupported format " + quoted_input(format->string, '"') + " (this version reads \"orchid/1\")");
+    r.error(format->offset,
+            "unsupported format " + quoted_input(format->string, '"') + " (this version reads \"orchid/1\")");
   }
   doc.name = read_name(r, keys.take("name"));
   if (const JsonValue* units = keys.take("units")) doc.units = read_units(r, *units);
@@ -125,7 +126,8 @@ std::optional<std::vector<Operation>> read_ops_root(FieldReader& r, const JsonVa
   if (!format)
     r.error(root.offset, "an operations file needs \"format\": \"orchid-ops/1\"");
   else if (r.expect(*format, JsonValue::Type::String, "\"format\"") && format->string != "orchid-ops/1")
-    r.error(format->offset, "unsupported format " + quoted_input(format->string, '"') + " (an operations file is \"orchid-ops/1\")");
+    r.error(format->offset,
+            "unsupported format " + quoted_input(format->string, '"') + " (an operations file is \"orchid-ops/1\")");
   std::vector<Operation> ops;
   if (const JsonValue* list = keys.take("operations"))
     ops = read_operations(r, *list);

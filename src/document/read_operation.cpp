@@ -236,8 +236,8 @@ std::optional<Operation> read_operation(FieldReader& r, const JsonValue& v, std:
   const JsonMember& m = v.members[0];
   if (m.key == "rotate" || m.key == "mirror" || m.key == "arrange") return read_pose(r, m, index);
   if (m.key == "fold" || m.key == "crease") return read_shaping(r, m, v.offset, index);
-  r.error(m.key_offset,
-          "unknown operation " + quoted_input(m.key, '"') + " (expected \"fold\", \"crease\", \"rotate\", \"mirror\" or \"arrange\")");
+  r.error(m.key_offset, "unknown operation " + quoted_input(m.key, '"') +
+                            " (expected \"fold\", \"crease\", \"rotate\", \"mirror\" or \"arrange\")");
   return std::nullopt;
 }
 

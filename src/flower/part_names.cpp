@@ -55,7 +55,8 @@ class NameCheck {
       }
       const Origin petal_origin = *petal;
       const std::array<std::string, 3> ids = arrange_copy_ids(op, *arrange);
-      const std::string why = "an arrange names its copies " + quoted_input(ids[0]) + ", " + quoted_input(ids[1]) + " and " + quoted_input(ids[2]) + ", but ";
+      const std::string why = "an arrange names its copies " + quoted_input(ids[0]) + ", " + quoted_input(ids[1]) +
+                              " and " + quoted_input(ids[2]) + ", but ";
       make(op, ids[0], op.component_offset, sepal, why);
       make(op, ids[1], op.component_offset, sepal, why);
       make(op, ids[2], arrange->petal_offset, petal_origin, why);
@@ -91,8 +92,9 @@ class NameCheck {
   // arrange, which names its own.
   void make(const Operation& op, const std::string& id, std::size_t at, const Origin& source, const std::string& why) {
     if (find(id)) return refuse(op, at, why + "there is already a component " + quoted_input(id));
-    if (!is_component_id(id)) return refuse(op, at, why + quoted_input(id) + " is longer than an id may be (" + std::to_string(format::kMaxIdChars) +
-                                      " characters): shorten the part's id");
+    if (!is_component_id(id))
+      return refuse(op, at, why + quoted_input(id) + " is longer than an id may be (" +
+                                std::to_string(format::kMaxIdChars) + " characters): shorten the part's id");
     if (names_.parts.size() >= kMaxParts)
       return refuse(op, at, "a flower has at most " + std::to_string(kMaxParts) + " parts, copies included");
     copied_.insert(source.source);

@@ -20,7 +20,8 @@ std::optional<int> picked_area(const Operation& op, const FoldOp& fold, const Pa
   if (!point_in_ring(part.analysis.mesh.vertices, fold.at)) {
     char where[96];
     std::snprintf(where, sizeof where, "(%.6g, %.6g)", fold.at.x, fold.at.y);
-    op.problem(problems, fold.at_offset, std::string("\"at\" ") + where + " is outside the outline of " + quoted_input(part.id));
+    op.problem(problems, fold.at_offset,
+               std::string("\"at\" ") + where + " is outside the outline of " + quoted_input(part.id));
     return std::nullopt;
   }
   const std::optional<std::size_t> area = pick_area(part.analysis, fold.at);

@@ -40,16 +40,22 @@ TEST(Quoted, EscapesTheQuoteAndTheBackslash) {
 }
 
 TEST(Quoted, EscapesEachByteThatIsNotUtf8) {
-  EXPECT_EQ(quoted_input("a\xff" "b"), "'a\\xffb'");
-  EXPECT_EQ(quoted_input("\xc3"), "'\\xc3'");                  // a sequence cut short
-  EXPECT_EQ(quoted_input("\xc0\xaf"), "'\\xc0\\xaf'");         // an overlong '/'
-  EXPECT_EQ(quoted_input("\xed\xa0\x80"), "'\\xed\\xa0\\x80'");  // a surrogate
+  EXPECT_EQ(quoted_input("a\xff"
+                         "b"),
+            "'a\\xffb'");
+  EXPECT_EQ(quoted_input("\xc3"), "'\\xc3'");                             // a sequence cut short
+  EXPECT_EQ(quoted_input("\xc0\xaf"), "'\\xc0\\xaf'");                    // an overlong '/'
+  EXPECT_EQ(quoted_input("\xed\xa0\x80"), "'\\xed\\xa0\\x80'");           // a surrogate
   EXPECT_EQ(quoted_input("\xf4\x90\x80\x80"), "'\\xf4\\x90\\x80\\x80'");  // past U+10FFFF
 }
 
 TEST(Quoted, EscapesInvisibleCharactersThatActOnTheTerminal) {
-  EXPECT_EQ(quoted_input("\xc2\x9b" "31m"), "'\\u009b31m'");  // CSI as a C1 control
-  EXPECT_EQ(quoted_input("ab\xe2\x80\xae" "cd"), "'ab\\u202ecd'");  // right-to-left override
+  EXPECT_EQ(quoted_input("\xc2\x9b"
+                         "31m"),
+            "'\\u009b31m'");  // CSI as a C1 control
+  EXPECT_EQ(quoted_input("ab\xe2\x80\xae"
+                         "cd"),
+            "'ab\\u202ecd'");  // right-to-left override
   EXPECT_EQ(quoted_input("\xe2\x80\xa8"), "'\\u2028'");
 }
 
