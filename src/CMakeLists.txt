@@ -46,6 +46,7 @@ orchid_stage(document SOURCES
   document/units.cpp
   document/color.cpp
   document/component.cpp
+  document/document_name.cpp
   document/field_reader.cpp
   document/read_component.cpp
   document/read_operation.cpp

@@ -22,6 +22,7 @@ add_executable(orchid_tests
   cgal/triangulate_test.cpp
   document/units_test.cpp
   document/component_test.cpp
+  document/document_name_test.cpp
   document/json_tree_test.cpp
   document/load_source_test.cpp
   document/color_test.cpp

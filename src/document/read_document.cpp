@@ -4,14 +4,12 @@
 // anything that is not what the format says.
 #include "document/read_document.h"
 
-#include <algorithm>
 #include <memory>
 #include <utility>
 
 #include "base/quote.h"
-#include "base/utf8.h"
+#include "document/document_name.h"
 #include "document/field_reader.h"
-#include "document/format_limits.h"
 #include "document/json_tree.h"
 #include "document/read_component.h"
 #include "document/read_operation.h"
@@ -19,26 +17,10 @@
 namespace orchid {
 namespace {
 
-// What is wrong with a "name", or "" when nothing is: it is 1 to kMaxNameChars
-// characters (code points, as JSON Schema counts them) of valid UTF-8 and has no
-// control character (U+0000 to U+001F, DEL).
-std::string name_problem(const std::string& name) {
-  if (auto bad = utf8_first_invalid(name)) return "\"name\" is not valid UTF-8 (at byte " + std::to_string(*bad) + ")";
-  const auto control = std::find_if(name.begin(), name.end(),
-                                    [](char ch) { return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7F; });
-  if (control != name.end())
-    return "\"name\" has a control character (at byte " + std::to_string(control - name.begin()) + ")";
-  const std::size_t chars = utf8_length(name);
-  if (chars == 0 || chars > format::kMaxNameChars)
-    return "\"name\" must be 1 to " + std::to_string(format::kMaxNameChars) + " characters, not " +
-           std::to_string(chars);
-  return "";
-}
-
 // The "name", or else the file's stem, as a name for the glTF root node.
 std::string read_name(FieldReader& r, const JsonValue* name) {
   if (name && r.expect(*name, JsonValue::Type::String, "\"name\"")) {
-    const std::string problem = name_problem(name->string);
+    const std::string problem = document_name_problem(name->string);
     if (problem.empty()) return name->string;
     r.error(name->offset, problem);
   }

@@ -1,0 +1,25 @@
+// A document's name: valid UTF-8 first (so that characters can be counted), then no
+// control character, then its length in characters.
+#include "document/document_name.h"
+
+#include <algorithm>
+
+#include "base/utf8.h"
+#include "document/format_limits.h"
+
+namespace orchid {
+
+std::string document_name_problem(std::string_view name) {
+  if (auto bad = utf8_first_invalid(name)) return "\"name\" is not valid UTF-8 (at byte " + std::to_string(*bad) + ")";
+  const auto control = std::find_if(name.begin(), name.end(),
+                                    [](char ch) { return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7F; });
+  if (control != name.end())
+    return "\"name\" has a control character (at byte " + std::to_string(control - name.begin()) + ")";
+  const std::size_t chars = utf8_length(name);
+  if (chars == 0 || chars > format::kMaxNameChars)
+    return "\"name\" must be 1 to " + std::to_string(format::kMaxNameChars) + " characters, not " +
+           std::to_string(chars);
+  return "";
+}
+
+}  // namespace orchid
