@@ -10,6 +10,8 @@ target_link_libraries(orchid_test_support PUBLIC orchid GTest::gtest)
 add_executable(orchid_tests
   base/source_file_test.cpp
   base/problems_test.cpp
+  base/utf8_test.cpp
+  base/quote_test.cpp
   geometry/polyline_test.cpp
   geometry/segment_grid_test.cpp
   geometry/ring_crossing_test.cpp
@@ -20,6 +22,7 @@ add_executable(orchid_tests
   cgal/triangulate_test.cpp
   document/units_test.cpp
   document/component_test.cpp
+  document/document_name_test.cpp
   document/json_tree_test.cpp
   document/load_source_test.cpp
   document/color_test.cpp

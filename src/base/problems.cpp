@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "base/quote.h"
+
 namespace orchid {
 namespace {
 
@@ -24,13 +26,13 @@ int rank(ProblemKind k) {
 std::string format_problem(const Problem& p) {
   std::string out;
   if (!p.file.empty()) {
-    out += p.file + ":";
+    out += printable(p.file, kQuotedPathChars) + ":";
     if (p.line > 0) out += std::to_string(p.line) + ":" + std::to_string(p.column) + ":";
     out += " ";
   }
   out += "error: ";
-  if (!p.component.empty()) out += "component '" + p.component + "': ";
-  out += p.message;
+  if (!p.component.empty()) out += "component " + quoted_input(p.component) + ": ";
+  out += printable(p.message);  // escaped again, in case some text reached it unquoted
   return out;
 }
 
