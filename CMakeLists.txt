@@ -23,6 +23,12 @@ if(ORCHID_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(ORCHID_FUZZ)
+  # Every library the fuzz targets reach is instrumented, for libFuzzer's coverage and
+  # for ASan/UBSan to see inside it, not just the target's own file.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(TinyGLTF REQUIRED)

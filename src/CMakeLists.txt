@@ -43,6 +43,7 @@ add_custom_command(
 orchid_stage(document SOURCES
   document/json_tree.cpp
   document/load_source.cpp
+  document/input_budget.cpp
   document/units.cpp
   document/color.cpp
   document/component.cpp
@@ -97,6 +98,7 @@ orchid_stage(flower SOURCES
   flower/part_names.cpp
   flower/layers.cpp
   flower/part_limits.cpp
+  flower/work_budget.cpp
   flower/part_outline.cpp
   flower/new_part.cpp
   flower/cutout_part.cpp

@@ -22,6 +22,7 @@ add_executable(orchid_tests
   document/component_test.cpp
   document/json_tree_test.cpp
   document/load_source_test.cpp
+  document/input_budget_test.cpp
   document/color_test.cpp
   document/field_reader_test.cpp
   document/read_component_test.cpp
@@ -58,6 +59,7 @@ add_executable(orchid_tests
   flower/part_names_test.cpp
   flower/layers_test.cpp
   flower/part_limits_test.cpp
+  flower/work_budget_test.cpp
   flower/part_outline_test.cpp
   flower/new_part_test.cpp
   flower/cutout_part_test.cpp
@@ -106,7 +108,7 @@ add_test(NAME compare COMMAND ${CMAKE_SOURCE_DIR}/tests/compare_test.sh ${ORCHID
 
 # Every reader has a fuzz target; here its corpus (samples, known-bad inputs, past
 # crashes, goldens) is replayed on every test run, and scripts/fuzz runs it under libFuzzer.
-foreach(target fuzz_document fuzz_gltf)
+foreach(target fuzz_document fuzz_gltf fuzz_build)
   add_executable(${target}_replay fuzz/${target}.cpp fuzz/replay_main.cpp)
   target_link_libraries(${target}_replay PRIVATE orchid)
   if(ORCHID_FUZZ)
@@ -119,6 +121,8 @@ endforeach()
 add_test(NAME fuzz_document_corpus COMMAND fuzz_document_replay ${CMAKE_SOURCE_DIR}/samples
          ${CMAKE_SOURCE_DIR}/tests/data/bad ${CMAKE_SOURCE_DIR}/tests/data/fuzz)
 add_test(NAME fuzz_gltf_corpus COMMAND fuzz_gltf_replay ${CMAKE_SOURCE_DIR}/golden)
+add_test(NAME fuzz_build_corpus COMMAND fuzz_build_replay ${CMAKE_SOURCE_DIR}/samples
+         ${CMAKE_SOURCE_DIR}/tests/data/bad ${CMAKE_SOURCE_DIR}/tests/data/fuzz ${CMAKE_SOURCE_DIR}/tests/data/budgets)
 
 # The stages' order, as the build enforces it, and the include graph as a newcomer reads it.
 add_subdirectory(layering)

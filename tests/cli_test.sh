@@ -102,4 +102,49 @@ grep -q "fold-copied.ops.json:2:[0-9]*: error: component 'petal': 'petal' was co
 expect_exit "schema succeeds" 0 "$orchidc" schema
 python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); assert "orchid/1" in json.dumps(s)' "$tmp/out" && ok "schema is JSON about orchid/1" || bad "schema is not JSON"
 
+# The whole command's work budget (base/budget.h, README "Work budget"): each hostile
+# case of issue 10 is refused up front, exit 65, with the number and the budget.
+budgets=$root/tests/data/budgets
+refused() {  # refused WHAT MESSAGE COMMAND...: exit 65 and MESSAGE on standard error
+  local what=$1 message=$2
+  shift 2
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  local status=$?
+  if [ "$status" -ne 65 ]; then bad "$what: exit $status, not 65: $(head -c 300 "$tmp/err")"
+  elif ! grep -qF -- "$message" "$tmp/err"; then bad "$what: no '$message' in: $(head -c 300 "$tmp/err")"
+  else ok "$what"; fi
+}
+refused "256 parts at a fine detail ask for too many outline points" \
+  "outline points, more than the budget of 5e+04 for one command" "$orchidc" build "$budgets/many-fine-parts.json" -o "$tmp/bud.glb"
+refused "a column at a fine detail asks for too many triangles" \
+  "triangles, more than the budget of 1e+06 for one command" "$orchidc" build "$budgets/column-fine.json" -o "$tmp/bud.glb"
+refused "a sliver at a fine detail asks for too many outline points" \
+  "outline points, more than the budget of 5e+04 for one command" "$orchidc" analyze "$budgets/sliver-fine-detail.json" -o "$tmp/bud.json"
+expect_exit "a near-collinear sliver at its default detail builds" 0 "$orchidc" analyze "$budgets/sliver.json" -o "$tmp/bud.json"
+[ ! -e "$tmp/bud.glb" ] && ok "a refused build writes nothing" || bad "a refused build left $tmp/bud.glb"
+python3 - "$tmp" <<'PY'
+import sys
+tmp = sys.argv[1]
+rotate = '{"rotate": {"component": "mitten", "yaw": 1}}'
+with open(tmp + "/big.ops.json", "w") as f:  # 3.4 MB: under a file's limit, three over the command's
+    f.write('{"format": "orchid-ops/1", "operations": [' + ", ".join([rotate] * 75000) + "]}")
+with open(tmp + "/many.ops.json", "w") as f:
+    f.write('{"format": "orchid-ops/1", "operations": [' + ", ".join([rotate] * 10001) + "]}")
+with open(tmp + "/tiny-numbers.json", "w") as f:  # 30 MB
+    f.write('{"format": "orchid/1", "components": [{"id": "a", "kind": "cutout", "outline": [' +
+            ",".join(["[0,0]"] * 5000000) + "]}]}")
+with open(tmp + "/values.json", "w") as f:  # 3.6 MB, 1.8e6 values
+    f.write('{"format": "orchid/1", "components": [{"id": "a", "kind": "cutout", "outline": [' +
+            ",".join(["[0,0]"] * 600000) + "]}]}")
+PY
+mitten=$root/samples/cutouts/mitten.json
+refused "three --ops files are over the command's bytes" "bytes, more than the budget of 8388608 for one command" \
+  "$orchidc" build "$mitten" --ops "$tmp/big.ops.json" --ops "$tmp/big.ops.json" --ops "$tmp/big.ops.json" -o "$tmp/bud.glb"
+refused "an --ops file of 10001 operations is over the command's operations" \
+  "10001 operations, more than the budget of 10000 for one command" "$orchidc" build "$mitten" --ops "$tmp/many.ops.json" -o "$tmp/bud.glb"
+refused "a 30 MB document is refused by its size" "bytes, more than the budget of 8388608 for one command" \
+  "$orchidc" build "$tmp/tiny-numbers.json" -o "$tmp/bud.glb"
+refused "a document of too many tiny numbers is refused by their count" "more than 500000 values in one document" \
+  "$orchidc" check "$tmp/values.json"
+
 finish

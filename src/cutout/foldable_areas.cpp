@@ -1,7 +1,7 @@
 // Foldable areas (sculpture paper Fig. 11 e). See foldable_areas.h.
 #include "cutout/foldable_areas.h"
 
-#include <limits>
+#include <algorithm>
 
 #include "geometry/polyline.h"
 #include "geometry/ring_index.h"
@@ -10,20 +10,26 @@ namespace orchid {
 namespace {
 
 // The nesting: each area's parent is the smallest larger area whose stretch of the ring
-// holds its own.
+// holds its own (on equal areas the first). Candidates are tried smallest first, so the
+// search stops at the first that holds it: near linear for the many nested areas of a
+// long strip, where trying every pair made a sliver's analysis quadratic (issue 10).
 void link_parents(std::vector<FoldableArea>& areas, std::size_t n) {
+  std::vector<std::size_t> by_area(areas.size());
+  for (std::size_t i = 0; i < by_area.size(); ++i) by_area[i] = i;
+  std::stable_sort(by_area.begin(), by_area.end(),
+                   [&](std::size_t a, std::size_t b) { return areas[a].area < areas[b].area; });
   for (std::size_t i = 0; i < areas.size(); ++i) {
     const FoldableArea& inner = areas[i];
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < areas.size(); ++j) {
-      const FoldableArea& outer = areas[j];
-      if (i == j || outer.area <= inner.area) continue;
+    // The first candidate larger than inner: all before it are no larger.
+    auto first = std::upper_bound(by_area.begin(), by_area.end(), inner.area,
+                                  [&](double a, std::size_t j) { return a < areas[j].area; });
+    for (auto it = first; it != by_area.end(); ++it) {
+      const FoldableArea& outer = areas[*it];
       if (in_ring_interval(inner.ring_begin, outer.ring_begin, outer.ring_end, n) &&
           in_ring_interval(inner.ring_end, outer.ring_begin, outer.ring_end, n) &&
-          ring_steps(outer.ring_begin, inner.ring_begin, n) <= ring_steps(outer.ring_begin, inner.ring_end, n) &&
-          outer.area < best) {
-        best = outer.area;
-        areas[i].parent = static_cast<int>(j);
+          ring_steps(outer.ring_begin, inner.ring_begin, n) <= ring_steps(outer.ring_begin, inner.ring_end, n)) {
+        areas[i].parent = static_cast<int>(*it);
+        break;
       }
     }
   }

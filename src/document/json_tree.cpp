@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <iterator>
+#include <memory>
 #include <unordered_set>
 
 #include <nlohmann/json.hpp>
@@ -62,6 +63,10 @@ class CountingIterator {
   std::size_t* count_;
 };
 
+// Builds the tree bottom up: the children of every open container wait on one shared
+// stack (items_ or members_) and move, when it closes, into a vector of exactly their
+// number. No vector grows by doubling and no value is moved twice, which keeps a
+// document of a million small values to one allocation per container.
 class TreeBuilder {
  public:
   using json = nlohmann::json;
@@ -71,12 +76,12 @@ class TreeBuilder {
 
   std::optional<JsonValue> result() { return done_ ? std::optional<JsonValue>(std::move(root_)) : std::nullopt; }
 
-  bool null() { return value(JsonValue{}); }
+  bool null() { return scalar(JsonValue{}); }
   bool boolean(bool b) {
     JsonValue v;
     v.type = JsonValue::Type::Bool;
     v.boolean = b;
-    return value(std::move(v));
+    return scalar(std::move(v));
   }
   bool number_integer(json::number_integer_t n) { return number(static_cast<double>(n), true); }
   bool number_unsigned(json::number_unsigned_t n) { return number(static_cast<double>(n), true); }
@@ -85,23 +90,24 @@ class TreeBuilder {
     JsonValue v;
     v.type = JsonValue::Type::String;
     v.string = std::move(s);
-    return value(std::move(v));
+    return scalar(std::move(v));
   }
   bool binary(json::binary_t& /*b*/) { return fail(start(), "binary values are not JSON"); }
   bool start_object(std::size_t /*n*/) { return open(JsonValue::Type::Object); }
   bool key(std::string& k) {
     const std::size_t at = start();
-    if (!keys_.back().insert(k).second) {
-      const JsonValue& object = *stack_.back();
-      for (const JsonMember& m : object.members)
-        if (m.key == k) {
-          const auto first = source_.line_column(m.key_offset);
-          return fail(at, "duplicate key \"" + k + "\" (first at line " + std::to_string(first.line) + ", column " +
-                              std::to_string(first.column) + ")");
-        }
+    if (const JsonMember* first = find_member(k)) {
+      const auto place = source_.line_column(first->key_offset);
+      return fail(at, "duplicate key \"" + k + "\" (first at line " + std::to_string(place.line) + ", column " +
+                          std::to_string(place.column) + ")");
     }
-    pending_key_ = std::move(k);
-    pending_key_offset_ = at;
+    Frame& f = frames_.back();
+    if (f.keys) f.keys->insert(k);
+    members_.push_back({std::move(k), at, JsonValue{}});
+    if (!f.keys && members_.size() - f.first >= kLinearKeys) {
+      f.keys = std::make_unique<std::unordered_set<std::string>>();
+      for (std::size_t i = f.first; i < members_.size(); ++i) f.keys->insert(members_[i].key);
+    }
     mark();
     return true;
   }
@@ -125,6 +131,17 @@ class TreeBuilder {
   }
 
  private:
+  // Up to this many keys an object's duplicates are found by a scan, past it by a set.
+  static constexpr std::size_t kLinearKeys = 16;
+
+  // An open container: the value itself (type and offset), where its children begin on
+  // their stack, and the set of its keys once it has many.
+  struct Frame {
+    JsonValue value;
+    std::size_t first = 0;
+    std::unique_ptr<std::unordered_set<std::string>> keys;
+  };
+
   // Byte offset where the token that raised the current event starts.
   std::size_t start() const {
     const std::string& text = source_.text();
@@ -138,66 +155,79 @@ class TreeBuilder {
 
   bool fail(std::size_t offset, std::string message) {
     problems_.at(source_, offset, "", std::move(message));
-    failed_ = true;
     return false;
   }
 
+  const JsonMember* find_member(const std::string& k) const {
+    const Frame& f = frames_.back();
+    if (f.keys && !f.keys->count(k)) return nullptr;
+    for (std::size_t i = f.first; i < members_.size(); ++i)
+      if (members_[i].key == k) return &members_[i];
+    return nullptr;
+  }
+
   bool number(double x, bool integral) {
-    const std::size_t at = start();
     JsonValue v;
     v.type = JsonValue::Type::Number;
     v.number = x;
     v.integral = integral;
-    v.offset = at;
-    return place(std::move(v));
+    return scalar(std::move(v));
   }
 
-  bool value(JsonValue v) {
+  bool scalar(JsonValue v) {
     v.offset = start();
-    return place(std::move(v));
-  }
-
-  // Adds a finished scalar (or opened container) to its parent, returns false on error.
-  bool place(JsonValue v) {
     mark();
-    if (++values_ > limits_.max_values)
-      return fail(v.offset, "more than " + std::to_string(limits_.max_values) + " values in one document");
-    if (stack_.empty()) {
-      root_ = std::move(v);
-      done_ = root_.type != JsonValue::Type::Array && root_.type != JsonValue::Type::Object;
-      return true;
-    }
-    JsonValue& parent = *stack_.back();
-    if (parent.type == JsonValue::Type::Array) {
-      parent.items.push_back(std::move(v));
-    } else {
-      parent.members.push_back({std::move(pending_key_), pending_key_offset_, std::move(v)});
-    }
+    if (!count(v.offset)) return false;
+    place(std::move(v));
     return true;
   }
 
-  bool open(JsonValue::Type type) {
-    if (stack_.size() >= limits_.max_depth)
-      return fail(start(), "nested more than " + std::to_string(limits_.max_depth) + " levels deep");
-    JsonValue v;
-    v.type = type;
-    v.offset = start();
-    if (!place(std::move(v))) return false;
-    keys_.emplace_back();
-    if (stack_.empty()) {
-      stack_.push_back(&root_);
+  bool count(std::size_t offset) {
+    if (++values_ > limits_.max_values)
+      return fail(offset, "more than " + std::to_string(limits_.max_values) + " values in one document");
+    return true;
+  }
+
+  // Hands a finished value to the container it is in (its key already waits there).
+  void place(JsonValue v) {
+    if (frames_.empty()) {
+      root_ = std::move(v);
+      done_ = true;
+    } else if (frames_.back().value.type == JsonValue::Type::Array) {
+      items_.push_back(std::move(v));
     } else {
-      JsonValue& parent = *stack_.back();
-      stack_.push_back(parent.type == JsonValue::Type::Array ? &parent.items.back() : &parent.members.back().value);
+      members_.back().value = std::move(v);
     }
+  }
+
+  bool open(JsonValue::Type type) {
+    const std::size_t at = start();
+    mark();
+    if (frames_.size() >= limits_.max_depth)
+      return fail(at, "nested more than " + std::to_string(limits_.max_depth) + " levels deep");
+    if (!count(at)) return false;
+    Frame f;
+    f.value.type = type;
+    f.value.offset = at;
+    f.first = type == JsonValue::Type::Array ? items_.size() : members_.size();
+    frames_.push_back(std::move(f));
     return true;
   }
 
   bool close() {
     mark();
-    stack_.pop_back();
-    keys_.pop_back();
-    if (stack_.empty()) done_ = true;
+    Frame f = std::move(frames_.back());
+    frames_.pop_back();
+    if (f.value.type == JsonValue::Type::Array) {
+      f.value.items.assign(std::make_move_iterator(items_.begin() + static_cast<std::ptrdiff_t>(f.first)),
+                           std::make_move_iterator(items_.end()));
+      items_.resize(f.first);
+    } else {
+      f.value.members.assign(std::make_move_iterator(members_.begin() + static_cast<std::ptrdiff_t>(f.first)),
+                             std::make_move_iterator(members_.end()));
+      members_.resize(f.first);
+    }
+    place(std::move(f.value));
     return true;
   }
 
@@ -206,15 +236,12 @@ class TreeBuilder {
   JsonLimits limits_;
   const std::size_t* consumed_;
   std::size_t last_ = 0;
-  // Pointers into the tree under construction: only the innermost container grows,
-  // so the pointers to its ancestors stay valid.
-  std::vector<JsonValue*> stack_;
-  std::vector<std::unordered_set<std::string>> keys_;  // the keys of each open container, for duplicates
+  std::vector<Frame> frames_;         // the open containers, outermost first
+  std::vector<JsonValue> items_;      // children of the open arrays
+  std::vector<JsonMember> members_;   // members of the open objects
   std::size_t values_ = 0;
   JsonValue root_;
-  std::string pending_key_;
-  std::size_t pending_key_offset_ = 0;
-  bool done_ = false, failed_ = false;
+  bool done_ = false;
 };
 
 }  // namespace

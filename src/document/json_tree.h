@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "base/budget.h"
 #include "base/problems.h"
 
 namespace orchid {
@@ -38,8 +39,8 @@ struct JsonMember {
 const char* json_type_name(JsonValue::Type type);
 
 struct JsonLimits {
-  std::size_t max_depth = 64;           // nesting of arrays and objects
-  std::size_t max_values = 6'000'000;   // every number, string, array... (one 2e6-point stroke is 6e6)
+  std::size_t max_depth = budget::kJsonDepth;    // nesting of arrays and objects
+  std::size_t max_values = budget::kJsonValues;  // every number, string, array... (a point is 3)
 };
 
 // Parses the whole of `source`. On failure adds a problem with its place (syntax

@@ -122,6 +122,12 @@ std::optional<std::vector<Operation>> read_ops_root(FieldReader& r, const JsonVa
 }  // namespace
 
 std::optional<Document> read_document(const SourceFile& source, Problems& problems, ReadLimits limits) {
+  if (source.text().size() > limits.max_file_bytes) {  // a document from memory: load_source checks files
+    problems.add({ProblemKind::BadInput, source.path(), 0, 0, "",
+                  "the file is " + std::to_string(source.text().size()) + " bytes, more than the limit of " +
+                      std::to_string(limits.max_file_bytes)});
+    return std::nullopt;
+  }
   auto root = parse_json(source, problems);
   if (!root) return std::nullopt;
   auto shared = std::make_shared<const SourceFile>(source);

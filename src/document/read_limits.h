@@ -1,15 +1,18 @@
 // The limits the readers keep to, so that a hostile or mistaken file costs bounded
-// time and memory (DESIGN.md section 5).
+// time and memory (DESIGN.md section 5). The numbers are base/budget.h's.
 #pragma once
 
 #include <cstddef>
 
+#include "base/budget.h"
+
 namespace orchid {
 
 struct ReadLimits {
-  std::size_t max_file_bytes = 64u << 20;
-  std::size_t max_components = 256;
-  std::size_t max_stroke_points = 2'000'000;
+  std::size_t max_file_bytes = budget::kFileBytes;
+  std::size_t max_components = budget::kComponents;
+  std::size_t max_stroke_points = budget::kStrokePoints;  // of one stroke
+  std::size_t max_operations = budget::kCommandOperations;  // of one file; the command's are checked again
 };
 
 }  // namespace orchid

@@ -240,6 +240,12 @@ std::optional<Operation> read_operation(FieldReader& r, const JsonValue& v, std:
 std::vector<Operation> read_operations(FieldReader& r, const JsonValue& v) {
   std::vector<Operation> out;
   if (!r.expect(v, JsonValue::Type::Array, "\"operations\"")) return out;
+  const std::size_t max = r.limits().max_operations;
+  if (v.items.size() > max) {  // the command's work budget (base/budget.h), before any is read
+    r.error(v.offset, "there are " + std::to_string(v.items.size()) + " operations, more than the budget of " +
+                          std::to_string(max) + " for one command");
+    return out;
+  }
   for (std::size_t i = 0; i < v.items.size(); ++i)
     if (auto op = read_operation(r, v.items[i], i)) out.push_back(std::move(*op));
   return out;

@@ -14,6 +14,7 @@
 #include "flower/part_names.h"
 #include "flower/profile_part.h"
 #include "flower/three_stroke_part.h"
+#include "flower/work_budget.h"
 #include "sculpt/arrange.h"
 #include "sculpt/pose.h"
 
@@ -101,6 +102,7 @@ std::optional<Flower> build_flower(const Document& doc, Problems& problems, Buil
   for (const Operation& op : extra) all.push_back(&op);
   const auto names = check_names(doc, all, problems);
   if (!names) return std::nullopt;
+  if (!within_work_budget(doc, *names, all, limits, problems)) return std::nullopt;  // before any part is built
   const std::vector<double> planes = plane_heights(*names, metres_per_unit(doc.units));
   std::map<std::string, std::vector<ShapingOp>> shaping;  // by component
   for (std::size_t i = 0; i < all.size(); ++i)

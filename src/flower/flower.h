@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "base/budget.h"
 #include "base/problems.h"
 #include "document/document.h"
 #include "geometry/vec.h"
@@ -21,8 +22,12 @@ struct Flower {
 };
 
 struct BuildLimits {
-  double max_outline_points = 2e6;   // after resampling to the spacing
-  double max_surface_points = 4e6;   // interior lattice points of one component
+  double max_outline_points = budget::kPartOutlinePoints;  // of one part, after resampling to the spacing
+  double max_surface_points = budget::kPartSurfacePoints;  // interior lattice points of one part
+  // The whole command's (flower/work_budget.h), checked before any part is built.
+  double max_points = budget::kCommandPoints;
+  double max_triangles = budget::kCommandTriangles;
+  std::size_t max_operations = budget::kCommandOperations;
   // Work out each fold's stretch under both laws (FoldRecord), which costs two refolds
   // of the part per fold: only the analysis shows it.
   bool fold_stretch = true;

@@ -45,14 +45,21 @@ bool keeps_float_shape(const Document& doc, const Component& c, Problems& proble
 
 }  // namespace
 
+double outline_spacing(const Component& c) {
+  const std::vector<Vec2>& input = c.outline.points;
+  // A sliver's root of the area / 12 is far finer than its length: keep the default to
+  // at most kDefaultOutlinePoints points (a sliver of 20 x 1e-7 asked for 480000).
+  double wanted = c.detail ? *c.detail : std::max(default_spacing(input), perimeter(input) / budget::kDefaultOutlinePoints);
+  if (!(wanted > 0)) wanted = 1;  // no length: prepare_outline says why
+  return effective_spacing(input, wanted);
+}
+
 std::optional<double> limited_spacing(const Document& doc, const Component& c, const BuildLimits& limits,
                                       Problems& problems) {
   if (!keeps_float_shape(doc, c, problems)) return std::nullopt;
   const std::vector<Vec2>& input = c.outline.points;
-  double wanted = c.detail ? *c.detail : default_spacing(input);
-  if (!(wanted > 0)) wanted = 1;  // no length: prepare_outline says why
   const std::size_t detail_at = c.detail ? c.detail_offset : c.outline.offset;
-  const double spacing = effective_spacing(input, wanted);
+  const double spacing = outline_spacing(c);
   auto refuse = [&](const std::string& message) {
     doc.problem(problems, detail_at, c.id, message);
     return std::nullopt;

@@ -11,6 +11,11 @@
 
 namespace orchid {
 
+// The spacing the outline of `c` is resampled at: its detail, or the default for it
+// (preprocess/outline.h) kept to at most budget::kDefaultOutlinePoints points, and at
+// most a 32nd of the perimeter (effective_spacing). Positive for any outline.
+double outline_spacing(const Component& c);
+
 // The spacing the outline of `c` (at least 3 points) is to be resampled at, its detail
 // or the default for it (preprocess/outline.h), within those limits. nullopt otherwise,
 // the problem placed at the outline or at its detail.

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "base/budget.h"
 #include "base/problems.h"
 #include "document/document.h"
 
@@ -17,7 +18,7 @@ namespace orchid {
 
 // The most parts a flower has, its copies (mirror, arrange) included: as many as a
 // document may have components (ReadLimits::max_components).
-constexpr std::size_t kMaxParts = 256;
+constexpr std::size_t kMaxParts = budget::kComponents;
 
 // Where each part comes from: a component of the document, or a copy made by a mirror
 // or an arrange.

@@ -92,6 +92,25 @@ TEST(JsonTree, FindsADuplicateAmongManyKeys) {
   EXPECT_NE(problems.list()[0].message.find("duplicate key \"k123\""), std::string::npos);
 }
 
+TEST(JsonTree, KeepsEachObjectsKeysToItselfAndItsChildrenInOrder) {
+  Problems problems;
+  const std::string text = R"({"a": {"a": [1, {"a": 2}], "b": []}, "b": [[3], {}], "c": "x"})";
+  auto v = parse(text, problems);
+  ASSERT_TRUE(v) << format_problem(problems.list().at(0));
+  ASSERT_EQ(v->members.size(), 3u);
+  const JsonValue& inner = v->members[0].value;
+  ASSERT_EQ(inner.members.size(), 2u);
+  EXPECT_EQ(inner.members[0].value.items[1].find("a")->number, 2);
+  EXPECT_TRUE(inner.members[1].value.items.empty());
+  EXPECT_EQ(v->find("b")->items[0].items[0].number, 3);
+  EXPECT_EQ(v->find("c")->string, "x");
+  Problems again;  // a key of the outer object repeated after a child object used it
+  EXPECT_FALSE(parse(R"({"a": {"b": 1}, "b": 2, "b": 3})", again));
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_NE(again.list()[0].message.find("duplicate key \"b\" (first at line 1, column 17)"), std::string::npos)
+      << again.list()[0].message;
+}
+
 TEST(Problems, KeepsTheFirstHundredAndCountsTheRest) {
   Problems problems;
   const SourceFile source("t.json", "x");

@@ -18,6 +18,14 @@ std::string only_problem(const std::string& text) {
   return t.only_problem();
 }
 
+TEST(ReadOperations, RefusesMoreOperationsThanTheCommandsBudgetBeforeReadingAny) {
+  ReadLimits limits;
+  limits.max_operations = 2;
+  JsonText t(R"([{"rotate": {"component": "c", "yaw": 1}}, {"bad": 1}, {"bad": 2}])", limits);
+  EXPECT_TRUE(read_operations(t.reader, t.root).empty());
+  EXPECT_EQ(t.only_problem(), "test.json:1:1: error: there are 3 operations, more than the budget of 2 for one command");
+}
+
 TEST(ReadOperation, ReadsAFoldWithItsDefaults) {
   JsonText t(R"({"fold": {"component": "c", "at": [1, 2], "angle": -30}})");
   const auto op = read_operation(t.reader, t.root, 0);

@@ -1,0 +1,43 @@
+// The work budget (DESIGN.md section 5): every limit on what one input file, one part
+// and one whole command may ask for, in one place, so that a hostile or mistaken input
+// costs bounded time and memory and is refused up front, naming the number and the
+// limit. The readers' structs (document/read_limits.h, document/json_tree.h,
+// flower/flower.h BuildLimits) take their defaults from here, and so does the JSON
+// Schema; the README's budget table states them with the worst case each admits
+// (scripts/measure-budgets measures it).
+//
+// Budgets admit at least ten times the largest bundled sample (samples/, measured: the
+// largest file is 4994 bytes, the most outline points after resampling 619 over a
+// document and 254 in one part, the most triangles 14046 over a document, the most
+// operations 10, phalaenopsis with its --ops file), so no real flower meets them.
+#pragma once
+
+#include <cstddef>
+
+namespace orchid::budget {
+
+// --- one input file ---
+inline constexpr std::size_t kFileBytes = 4u << 20;          // 4 MiB, any input file
+inline constexpr std::size_t kJsonDepth = 64;                // nesting of arrays and objects
+inline constexpr std::size_t kJsonValues = 500'000;          // numbers, strings, arrays... in one file
+inline constexpr std::size_t kStrokePoints = 100'000;        // points of one stroke, as read
+inline constexpr std::size_t kComponents = 256;              // components of one document
+
+// --- one part (a component, before copies) ---
+// (Looser than the command's budget, which bounds a part too; kept for their messages.)
+inline constexpr double kPartOutlinePoints = 2'000'000;      // on its outline, after resampling
+inline constexpr double kPartSurfacePoints = 4'000'000;      // interior lattice points
+// A default detail puts at most this many points on an outline: the default, the
+// perimeter / 96 or the root of the area / 12, is finer for a sliver of no area.
+inline constexpr double kDefaultOutlinePoints = 1024;
+// A three-stroke or profile part's surface is a fixed grid (surface/petal.h,
+// surface/labellum.h: resolution 30), about this many triangles whatever its strokes.
+inline constexpr double kFixedSurfaceTriangles = 2000;
+
+// --- one whole command (the document, every --ops file, every file they name) ---
+inline constexpr std::size_t kCommandBytes = 8u << 20;       // 8 MiB, all input files together
+inline constexpr double kCommandPoints = 50'000;             // outline points after resampling, all parts
+inline constexpr double kCommandTriangles = 1'000'000;       // built, copied, folded and posed, all parts
+inline constexpr std::size_t kCommandOperations = 10'000;    // the document's and every --ops file's
+
+}  // namespace orchid::budget

@@ -1,0 +1,86 @@
+// Up-front estimates of a flower's work against the command's budget.
+#include "flower/work_budget.h"
+
+#include <cmath>
+#include <map>
+
+#include "cutout/lattice.h"
+#include "flower/part_limits.h"
+#include "geometry/polyline.h"
+
+namespace orchid {
+
+WorkEstimate estimate_work(const Component& c) {
+  if (c.surface == SurfaceKind::ThreeStroke || c.surface == SurfaceKind::Profile)
+    return {0, budget::kFixedSurfaceTriangles};
+  const std::vector<Vec2>& ring = c.outline.points;
+  const double spacing = outline_spacing(c);
+  if (ring.size() < 3 || !(spacing > 0) || !std::isfinite(spacing)) return {};  // refused when built
+  const double points = perimeter(ring) / spacing;
+  const double lattice = estimate_lattice_points(std::fabs(signed_area(ring)), spacing);
+  const double flat = points + 2 * lattice;
+  // A column's body: the flat mesh with its collar (one more ring of points), front and back.
+  return {points, c.surface == SurfaceKind::Inflated ? 2 * (flat + 2 * points) : flat};
+}
+
+namespace {
+
+// One budget: the total, and the component whose share is largest, for the message.
+struct Tally {
+  double total = 0, largest = 0;
+  const Component* at = nullptr;
+  void add(double n, const Component* c) {
+    total += n;
+    if (n > largest) largest = n, at = c;
+  }
+};
+
+bool refuse(const Document& doc, const Tally& t, const char* what, double budget, Problems& problems) {
+  if (!(t.total > budget)) return true;
+  std::string message = "the document asks for about " + message_number(t.total) + " " + what +
+                        ", more than the budget of " + message_number(budget) + " for one command";
+  if (t.at) {
+    message += " (this component about " + message_number(t.largest) + ")";
+    doc.problem(problems, t.at->offset, t.at->id, message);
+  } else {
+    problems.add({ProblemKind::BadInput, doc.source->path(), 0, 0, "", message});
+  }
+  return false;
+}
+
+}  // namespace
+
+bool within_work_budget(const Document& doc, const PartNames& names, const std::vector<const Operation*>& all,
+                        const BuildLimits& limits, Problems& problems) {
+  if (all.size() > limits.max_operations) {
+    const Operation& last = *all.back();
+    last.problem(problems, last.offset,
+                 "the document and its operations files have " + std::to_string(all.size()) +
+                     " operations, more than the budget of " + std::to_string(limits.max_operations) +
+                     " for one command");
+    return false;
+  }
+  bool parts_ok = true;  // each part's own limits first, their messages placed at its detail
+  for (const Component& c : doc.components)
+    if ((c.surface == SurfaceKind::Cutout || c.surface == SurfaceKind::Inflated) && c.outline.points.size() >= 3)
+      parts_ok = limited_spacing(doc, c, limits, problems).has_value() && parts_ok;
+  if (!parts_ok) return false;
+  std::map<std::string, const Component*> by_id;
+  std::map<std::string, WorkEstimate> work;
+  for (const Component& c : doc.components) by_id[c.id] = &c, work[c.id] = estimate_work(c);
+  std::map<std::string, double> share;  // the triangles each component costs, its copies' and operations' too
+  for (const auto& [id, origin] : names.parts)  // every part and copy is built, and written
+    share[origin.source] += work[origin.source].triangles;
+  for (const Operation* op : all) {  // each moves every vertex of its part again
+    const auto part = names.index.find(op->component);
+    if (part == names.index.end()) continue;
+    const std::string& source = names.parts[part->second].second.source;
+    share[source] += (op->shapes() && limits.fold_stretch ? 3 : 1) * work[source].triangles;
+  }
+  Tally points, triangles;
+  for (const Component& c : doc.components) points.add(work[c.id].points, &c), triangles.add(share[c.id], &c);
+  return refuse(doc, points, "outline points", limits.max_points, problems) &&
+         refuse(doc, triangles, "triangles", limits.max_triangles, problems);
+}
+
+}  // namespace orchid

@@ -1,0 +1,98 @@
+// The command's work budget: refused up front with the number and the budget, at the
+// component that asks most; a document just under each budget builds.
+#include "flower/work_budget.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "documents.h"
+
+namespace orchid {
+namespace {
+
+using test::only;
+
+// `n` cutouts `side` wide and `height` high (square by default) at `detail`, and `ops`
+// rotations of the first.
+std::string squares(int n, double side, double detail, int ops = 0, double height = 0) {
+  std::string s = R"({"format": "orchid/1", "components": [)";
+  for (int i = 0; i < n; ++i) {
+    const std::string x0 = std::to_string(i * 2 * side), x1 = std::to_string(i * 2 * side + side),
+                      y = std::to_string(height > 0 ? height : side);
+    s += std::string(i ? ", " : "") + R"({"id": "s)" + std::to_string(i) + R"(", "kind": "cutout", "detail": )" +
+         std::to_string(detail) + R"(, "outline": [[)" + x0 + ", 0], [" + x1 + ", 0], [" + x1 + ", " + y + "], [" + x0 +
+         ", " + y + "]]}";
+  }
+  s += R"(], "operations": [)";
+  for (int i = 0; i < ops; ++i) s += std::string(i ? ", " : "") + R"({"rotate": {"component": "s0", "yaw": 1}})";
+  return s + "]}";
+}
+
+TEST(WorkBudget, EstimatesACutoutFromItsOutlineAndLattice) {
+  Problems problems;
+  auto doc = test::read(squares(1, 10, 1), problems);
+  ASSERT_TRUE(doc);
+  const WorkEstimate w = estimate_work(doc->components[0]);
+  EXPECT_DOUBLE_EQ(w.points, 40);
+  EXPECT_NEAR(w.triangles, 40 + 2 * 100 / (std::sqrt(3.0) / 2), 1e-9);
+}
+
+TEST(WorkBudget, RefusesTooManyOutlinePointsOverTheWholeDocument) {
+  // Eight strips of about 8000 points each, 64000 together.
+  const Problem p = only(squares(8, 1999, 0.5, 0, 1));
+  EXPECT_NE(p.message.find("the document asks for about 6.4e+04 outline points, more than the budget of 5e+04 for one "
+                           "command (this component about 8e+03)"),
+            std::string::npos)
+      << p.message;
+  EXPECT_EQ(p.component, "s0");
+}
+
+TEST(WorkBudget, RefusesTooManyTrianglesBeforeAnyIsMade) {
+  // Two parts of about 6e5 triangles each: each within its own lattice limit.
+  const Problem p = only(squares(2, 100, 0.2));
+  EXPECT_NE(p.message.find("triangles, more than the budget of 1e+06 for one command"), std::string::npos) << p.message;
+}
+
+TEST(WorkBudget, CountsTheTrianglesEveryOperationMovesAgain) {
+  Problems problems;
+  // One part of about 2.3e4 triangles posed 50 times is about 1.2e6.
+  EXPECT_FALSE(test::build(squares(1, 100, 1, 50), problems));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems.list()[0].message.find("triangles, more than the budget"), std::string::npos);
+  Problems fewer;
+  EXPECT_TRUE(test::build(squares(1, 100, 1, 5), fewer));  // just under: 1.4e5
+}
+
+TEST(WorkBudget, RefusesTooManyOperationsOverTheDocumentAndItsFiles) {
+  Problems problems;
+  auto doc = test::read(squares(1, 10, 1, 3), problems);
+  ASSERT_TRUE(doc);
+  BuildLimits limits;
+  limits.max_operations = 2;
+  EXPECT_FALSE(build_flower(*doc, problems, limits));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems.list()[0].message.find("have 3 operations, more than the budget of 2 for one command"),
+            std::string::npos);
+  Problems ok;
+  limits.max_operations = 3;
+  EXPECT_TRUE(build_flower(*doc, ok, limits));
+}
+
+TEST(WorkBudget, KeepsAPartsOwnLimitMessageWhenOnePartIsAbsurd) {
+  EXPECT_NE(only(squares(1, 40, 1e-5)).message.find("points on the outline, more than the limit of 2000000"),
+            std::string::npos);
+}
+
+TEST(WorkBudget, GivesANearCollinearSliverAtMostTheDefaultPointsAndBuildsIt) {
+  // The root of its area / 12 would put 480000 points on it; fold analysis is quadratic there.
+  Problems problems;
+  auto flower = test::build(R"({"format": "orchid/1", "components": [
+    {"id": "s", "kind": "cutout", "outline": [[0, 0], [10, 1e-7], [20, 0]]}]})", problems);
+  ASSERT_TRUE(flower) << format_problem(problems.list().at(0));
+  EXPECT_LE(flower->parts[0].mesh.positions.size(), 1100u);
+}
+
+}  // namespace
+}  // namespace orchid
