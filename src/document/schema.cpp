@@ -55,6 +55,7 @@ std::vector<std::pair<std::string, std::string>> placeholders() {
       {"ALONG_MAX_T", number(kAlongMaxT)},
       {"MAX_COMPONENTS", number(static_cast<double>(read.max_components))},
       {"MAX_STROKE_POINTS", number(static_cast<double>(read.max_stroke_points))},
+      {"MAX_OPERATIONS", number(static_cast<double>(read.max_operations))},
   };
 }
 
