@@ -105,7 +105,7 @@ python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); assert "orchid/1" i
 
 # Echoed input is quoted and cut (DESIGN.md section 5): ids, keys, kinds, colours, and
 # operations naming unknown parts, with escape codes, bells, newlines, bytes that are not
-# UTF-8 and a 1 MB id, print a short stderr with no control byte but the line ends.
+# UTF-8 and a 512 KB id (the file's budget is 2 MiB), print a short stderr with no control byte but the line ends.
 python3 - "$tmp/hostile.json" <<'PY'
 import json, sys
 evil = "\u001b[31m\u0007\u001b]0;pwned\u0007\nline\u009b"
@@ -113,8 +113,8 @@ tri = [[0, 0], [10, 0], [0, 10]]
 doc = {"format": "orchid/1", "units": evil, "components": [
     {"id": "c", "kind": "cutout", "outline": tri, "material": {"color": evil}},
     {"id": evil, "kind": evil, "outline": tri, evil: 1},
-    {"id": "x" * (1 << 20), "kind": "cutout", "outline": tri}],
-    "operations": [{"fold": {"component": "y" * (1 << 20), "at": [1, 1], "angle": 10}},
+    {"id": "x" * (1 << 19), "kind": "cutout", "outline": tri}],
+    "operations": [{"fold": {"component": "y" * (1 << 19), "at": [1, 1], "angle": 10}},
                    {"rotate": {"component": "c" * 70, "yaw": 5}}]}
 open(sys.argv[1], "w").write(json.dumps(doc))
 doc = {"format": "orchid/1", "components": [{"id": "c", "kind": "cutout", "outline": tri}],
@@ -129,8 +129,8 @@ no_control_bytes() {  # C0 but the line ends, DEL, NUL, and C1 controls in UTF-8
 }
 no_control_bytes "$tmp/err" && ok "no raw control byte reaches the terminal" || bad "raw control bytes in: $(cat -v "$tmp/err" | head -c 600)"
 size=$(wc -c <"$tmp/err") lines=$(wc -l <"$tmp/err")
-[ "$size" -lt 4000 ] && ok "a 1 MB id prints a short message ($size bytes, $lines lines)" || bad "stderr is $size bytes"
-grep -qF "\"$(printf 'x%.0s' $(seq 64))\"... (1048576 bytes)" "$tmp/err" && grep -qF 'unknown kind "\x1b[31m\x07' "$tmp/err" &&
+[ "$size" -lt 4000 ] && ok "a 512 KB id prints a short message ($size bytes, $lines lines)" || bad "stderr is $size bytes"
+grep -qF "\"$(printf 'x%.0s' $(seq 64))\"... (524288 bytes)" "$tmp/err" && grep -qF 'unknown kind "\x1b[31m\x07' "$tmp/err" &&
   ok "the echoed text is escaped and cut, saying its length" || bad "not quoted and cut: $(head -c 600 "$tmp/err")"
 expect_exit "an operation on a hostile unknown part is a data error" 65 "$orchidc" check "$tmp/hostile-op.json"
 no_control_bytes "$tmp/err" && [ "$(wc -c <"$tmp/err")" -lt 1000 ] &&
@@ -174,25 +174,25 @@ python3 - "$tmp" <<'PY'
 import sys
 tmp = sys.argv[1]
 rotate = '{"rotate": {"component": "mitten", "yaw": 1}}'
-with open(tmp + "/big.ops.json", "w") as f:  # 3.4 MB: under a file's limit, three over the command's
-    f.write('{"format": "orchid-ops/1", "operations": [' + ", ".join([rotate] * 75000) + "]}")
+with open(tmp + "/big.ops.json", "w") as f:  # 1.7 MB: under a file's limit, three over the command's
+    f.write('{"format": "orchid-ops/1", "operations": [' + ", ".join([rotate] * 36000) + "]}")
 with open(tmp + "/many.ops.json", "w") as f:
     f.write('{"format": "orchid-ops/1", "operations": [' + ", ".join([rotate] * 10001) + "]}")
 with open(tmp + "/tiny-numbers.json", "w") as f:  # 30 MB
     f.write('{"format": "orchid/1", "components": [{"id": "a", "kind": "cutout", "outline": [' +
             ",".join(["[0,0]"] * 5000000) + "]}]}")
-with open(tmp + "/values.json", "w") as f:  # 3.6 MB, 1.8e6 values
+with open(tmp + "/values.json", "w") as f:  # 1.8 MB, 9e5 values
     f.write('{"format": "orchid/1", "components": [{"id": "a", "kind": "cutout", "outline": [' +
-            ",".join(["[0,0]"] * 600000) + "]}]}")
+            ",".join(["[0,0]"] * 300000) + "]}]}")
 PY
 mitten=$root/samples/cutouts/mitten.json
-refused "three --ops files are over the command's bytes" "bytes, more than the budget of 8388608 for one command" \
+refused "three --ops files are over the command's bytes" "bytes, more than the budget of 4194304 for one command" \
   "$orchidc" build "$mitten" --ops "$tmp/big.ops.json" --ops "$tmp/big.ops.json" --ops "$tmp/big.ops.json" -o "$tmp/bud.glb"
 refused "an --ops file of 10001 operations is over the command's operations" \
   "10001 operations, more than the budget of 10000 for one command" "$orchidc" build "$mitten" --ops "$tmp/many.ops.json" -o "$tmp/bud.glb"
-refused "a 30 MB document is refused by its size" "bytes, more than the budget of 8388608 for one command" \
+refused "a 30 MB document is refused by its size" "bytes, more than the budget of 4194304 for one command" \
   "$orchidc" build "$tmp/tiny-numbers.json" -o "$tmp/bud.glb"
-refused "a document of too many tiny numbers is refused by their count" "more than 500000 values in one document" \
+refused "a document of too many tiny numbers is refused by their count" "more than 250000 values in one document" \
   "$orchidc" check "$tmp/values.json"
 
 finish

@@ -17,10 +17,10 @@
 namespace orchid::budget {
 
 // --- one input file ---
-inline constexpr std::size_t kFileBytes = 4u << 20;          // 4 MiB, any input file
+inline constexpr std::size_t kFileBytes = 2u << 20;          // 2 MiB, any input file
 inline constexpr std::size_t kJsonDepth = 64;                // nesting of arrays and objects
-inline constexpr std::size_t kJsonValues = 500'000;          // numbers, strings, arrays... in one file
-inline constexpr std::size_t kStrokePoints = 100'000;        // points of one stroke, as read
+inline constexpr std::size_t kJsonValues = 250'000;          // numbers, strings, arrays... in one file
+inline constexpr std::size_t kStrokePoints = 50'000;         // points of one stroke, as read
 inline constexpr std::size_t kComponents = 256;              // components of one document
 
 // --- one part (a component, before copies) ---
@@ -35,7 +35,7 @@ inline constexpr double kDefaultOutlinePoints = 1024;
 inline constexpr double kFixedSurfaceTriangles = 2000;
 
 // --- one whole command (the document, every --ops file, every file they name) ---
-inline constexpr std::size_t kCommandBytes = 8u << 20;       // 8 MiB, all input files together
+inline constexpr std::size_t kCommandBytes = 4u << 20;       // 4 MiB, all input files together
 inline constexpr double kCommandPoints = 50'000;             // outline points after resampling, all parts
 inline constexpr double kCommandTriangles = 1'000'000;       // built, copied, folded and posed, all parts
 inline constexpr std::size_t kCommandOperations = 10'000;    // the document's and every --ops file's
