@@ -18,6 +18,8 @@ endfunction()
 # Problems with a place, source files, the version: what every stage may report with.
 orchid_stage(base SOURCES base/source_file.cpp base/problems.cpp)
 target_include_directories(orchid_base PUBLIC ${ORCHID_GENERATED}/version)  # version.h
+# What a signal must undo (cli/signals.cpp), and errno texts that name the limit hit.
+target_sources(orchid_base PRIVATE base/cleanup.cpp base/errno_text.cpp)
 
 orchid_stage(geometry SOURCES
   geometry/polyline.cpp

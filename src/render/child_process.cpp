@@ -10,6 +10,8 @@
 #include <chrono>
 #include <thread>
 
+#include "base/cleanup.h"
+
 namespace orchid {
 namespace {
 
@@ -20,10 +22,18 @@ std::vector<char*> c_strings(std::vector<std::string>& strings) {
   return out;
 }
 
-// In the child: into the folder, its log to a file, then the program, dying with
-// orchidc. Only async-signal-safe calls between fork and exec.
-[[noreturn]] void become_child(const ChildRun& run, char* const* argv, char* const* envp) {
+// In the child: a process group of its own, into the folder, its log to a file, then the
+// program, dying with orchidc. Only async-signal-safe calls between fork and exec. The
+// child gets the signals orchidc held off or ignored back: SIGXFSZ at its default, so a
+// POV-Ray that meets the file-size limit dies of it and says so (render/povray.cpp).
+[[noreturn]] void become_child(const ChildRun& run, pid_t parent, char* const* argv, char* const* envp) {
+  ::setpgid(0, 0);
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(127);  // orchidc died before the line above
+  ::signal(SIGXFSZ, SIG_DFL);
+  sigset_t none;
+  sigemptyset(&none);
+  ::sigprocmask(SIG_SETMASK, &none, nullptr);
   if (::chdir(run.folder.c_str()) != 0) ::_exit(127);
   const int log = ::open(run.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
   const int null = ::open("/dev/null", O_RDONLY);
@@ -41,19 +51,45 @@ std::optional<ChildExit> run_child(const ChildRun& run) {
   std::vector<std::string> args = run.argv, env = run.env;
   const std::vector<char*> argv = c_strings(args), envp = c_strings(env);
   const auto started = std::chrono::steady_clock::now();
-  const pid_t pid = ::fork();
+  const pid_t parent = ::getpid();
+  pid_t pid = -1;
+  {
+    // Started and registered as one step: a signal in between would leave it running.
+    const cleanup::SignalBlock block;
+    pid = ::fork();
+    if (pid == 0) become_child(run, parent, argv.data(), envp.data());
+    if (pid > 0) {
+      ::setpgid(pid, pid);  // as the child does: whichever runs first
+      cleanup::set_child(pid);
+    }
+  }
   if (pid < 0) return std::nullopt;
-  if (pid == 0) become_child(run, argv.data(), envp.data());
-  int status = 0;
   ChildExit exit;
+  int status = 0;
+  // Waited for without reaping (WNOWAIT), and forgotten by the registry before it is
+  // reaped: the registry never holds a pid that could be another process's.
+  auto reap = [&](int flags) {
+    siginfo_t info{};
+    if (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOWAIT | flags) != 0) return errno == EINTR ? 0 : -1;
+    if (info.si_pid != pid) return 0;
+    cleanup::clear_child();
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    return 1;
+  };
   for (;;) {
-    const pid_t done = ::waitpid(pid, &status, WNOHANG);
-    if (done == pid) break;
-    if (done < 0 && errno != EINTR) return std::nullopt;  // not ours to wait for: no exit to report
+    const int done = reap(WNOHANG);
+    if (done > 0) break;
+    if (done < 0) {  // not ours to wait for: no exit to report
+      cleanup::clear_child();
+      return std::nullopt;
+    }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (elapsed > run.timeout_seconds) {
+      ::kill(-pid, SIGKILL);  // its group: a script's own children too
       ::kill(pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
+      while (reap(0) == 0) {
+      }
       exit.timed_out = true;
       break;
     }

@@ -1,7 +1,8 @@
 // Running a program as a child process, as DESIGN.md section 2 asks of POV-Ray: an
 // argument vector (no shell), a given environment, inside a folder, with its standard
-// input from /dev/null and its output and errors to a log file there, killed when orchidc
-// dies or when it overruns a timeout.
+// input from /dev/null and its output and errors to a log file there, in a process group
+// of its own that is killed when it overruns a timeout or when a signal ends orchidc
+// (base/cleanup.h), and killed itself if orchidc dies otherwise.
 #pragma once
 
 #include <optional>

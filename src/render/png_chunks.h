@@ -10,4 +10,11 @@ namespace orchid {
 // when it is not a well-formed PNG.
 std::string strip_png_metadata(const std::string& png);
 
+// What makes `png` other than a whole PNG of `width` x `height` pixels, in words ("it
+// does not start with the PNG signature", "it ends inside a chunk", ...); empty when it
+// is one: the signature, an IHDR first with those dimensions, at least one IDAT, every
+// chunk whole with its CRC right, and an IEND. Pixels are not decoded. A render is
+// checked so before it is saved, so a broken POV-Ray is never a success.
+std::string png_defect(const std::string& png, int width, int height);
+
 }  // namespace orchid

@@ -4,8 +4,11 @@
 // an empty one, so nothing outside that folder is read or written.
 #include "render/povray.h"
 
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <cerrno>
 #include <cstdio>
@@ -16,6 +19,7 @@
 #include <optional>
 #include <sstream>
 
+#include "base/errno_text.h"
 #include "render/child_process.h"
 #include "render/png_chunks.h"
 #include "render/temp_dir.h"
@@ -130,6 +134,28 @@ std::string failure(const ChildExit& exit, const RenderOptions& options, const s
   return why;
 }
 
+// Whether a file of `bytes` has reached the file-size limit (ulimit -f): then a PNG cut
+// short was cut by the limit, not by a broken POV-Ray.
+bool at_file_size_limit(std::size_t bytes) {
+  rlimit limit{};
+  return ::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY && bytes >= limit.rlim_cur;
+}
+
+// The image POV-Ray left, if it is the one asked for; else a problem saying why not: a
+// file-size limit is an I/O error (exit 74), anything else a failed tool (exit 70).
+std::optional<std::string> checked_image(const std::string& png, const RenderOptions& options, Problems& problems) {
+  const std::string defect = png_defect(png, options.width, options.height);
+  if (defect.empty()) return png;
+  if (at_file_size_limit(png.size()))
+    problems.add({ProblemKind::Io, "", 0, 0, "",
+                  "POV-Ray's image was cut short: the file-size limit (ulimit -f) was reached"});
+  else
+    problems.add({ProblemKind::ToolFailed, "", 0, 0, "",
+                  "POV-Ray exited 0 but its image.png is not a " + std::to_string(options.width) + " x " +
+                      std::to_string(options.height) + " PNG: " + defect});
+  return std::nullopt;
+}
+
 }  // namespace
 
 RenderResult render_pov(const std::string& scene, const RenderOptions& options, Problems& problems) {
@@ -145,7 +171,7 @@ RenderResult render_pov(const std::string& scene, const RenderOptions& options, 
   }
   const std::optional<TempDir> dir = prepare_folder(scene);
   if (!dir) {
-    problems.add({ProblemKind::Io, "", 0, 0, "", std::string("cannot prepare a folder for POV-Ray: ") + std::strerror(errno)});
+    problems.add({ProblemKind::Io, "", 0, 0, "", "cannot prepare a folder for POV-Ray: " + errno_text(errno)});
     return result;
   }
   ChildRun run;
@@ -162,12 +188,16 @@ RenderResult render_pov(const std::string& scene, const RenderOptions& options, 
   result.seconds = exit->seconds;
   const std::string log = read_file(dir->path() + "/" + run.log);
   result.warnings = notable_lines(log, false);
-  const std::string png = exit->ok() ? read_file(dir->path() + "/image.png") : "";
-  if (!exit->ok() || png.size() < 8) {
+  if (!exit->exited && !exit->timed_out && exit->signal == SIGXFSZ) {
+    problems.add({ProblemKind::Io, "", 0, 0, "", "POV-Ray was stopped: the file-size limit (ulimit -f) was reached"});
+    return result;
+  }
+  if (!exit->ok()) {
     problems.add({ProblemKind::ToolFailed, "", 0, 0, "", failure(*exit, options, log)});
     return result;
   }
-  result.png = strip_png_metadata(png);
+  const std::optional<std::string> png = checked_image(read_file(dir->path() + "/image.png"), options, problems);
+  if (png) result.png = strip_png_metadata(*png);
   return result;
 }
 

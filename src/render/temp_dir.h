@@ -1,5 +1,6 @@
 // A temporary folder that removes itself, with everything in it, when it goes out of
-// scope: where POV-Ray runs, so that nothing it writes is left behind.
+// scope: where POV-Ray runs, so that nothing it writes is left behind. It is registered
+// with base/cleanup.h from its creation to its removal, so a signal removes it too.
 #pragma once
 
 #include <optional>
@@ -20,8 +21,9 @@ class TempDir {
   const std::string& path() const { return path_; }
 
  private:
-  explicit TempDir(std::string path) : path_(std::move(path)) {}
+  TempDir(std::string path, int slot) : path_(std::move(path)), slot_(slot) {}
   std::string path_;  // empty once moved from
+  int slot_ = -1;     // in the cleanup registry
 };
 
 }  // namespace orchid

@@ -70,9 +70,30 @@ void expect_one_problem(const Problems& problems, ProblemKind kind, const std::s
   EXPECT_EQ(problems.list()[0].message, message);
 }
 
+std::string be32(std::uint32_t n) {
+  return {static_cast<char>(n >> 24), static_cast<char>(n >> 16), static_cast<char>(n >> 8), static_cast<char>(n)};
+}
+
+// A chunk with its CRC (PNG specification, annex D), as render_pov checks it.
+std::string chunk(const std::string& type, const std::string& data) {
+  std::uint32_t c = 0xffffffffu;
+  for (const char ch : type + data) {
+    c ^= static_cast<unsigned char>(ch);
+    for (int k = 0; k < 8; ++k) c = c & 1 ? 0xedb88320u ^ (c >> 1) : c >> 1;
+  }
+  return be32(static_cast<std::uint32_t>(data.size())) + type + data + be32(c ^ 0xffffffffu);
+}
+
+// A whole PNG as far as its chunks go (the pixels are not decoded), with `extra` chunks
+// after its header.
+std::string png_of(std::uint32_t width, std::uint32_t height, const std::string& extra = "") {
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", be32(width) + be32(height) + std::string("\x08\x02\0\0\0", 5)) +
+         extra + chunk("IDAT", "pixels") + chunk("IEND", "");
+}
+
 // A stand-in that records its arguments, folder, HOME, environment and scene into the
 // scratch folder, and gives `image` as its image.png.
-std::string recording_povray(const Scratch& s, const std::string& image = "not really a png") {
+std::string recording_povray(const Scratch& s, const std::string& image = png_of(800, 600)) {
   s.write("image", image);
   const std::string to = " > '" + s.path() + "/";
   return program(s, "povray",
@@ -129,7 +150,7 @@ TEST(RenderPov, IsAMissingToolWhenOrchidPovrayNamesNoProgram) {
 
 TEST(RenderPov, RunsPovrayWithAnArgumentVectorAndNoShell) {
   Scratch s("povray_test");
-  const std::string fake = recording_povray(s);
+  const std::string fake = recording_povray(s, png_of(64, 48));
   ScopedEnv env("ORCHID_POVRAY", fake.c_str());
   RenderOptions options;
   options.width = 64, options.height = 48, options.quality = Quality::Draft;
@@ -144,7 +165,36 @@ TEST(RenderPov, RunsPovrayWithAnArgumentVectorAndNoShell) {
   EXPECT_EQ(read_file(s.path() + "/scene"), kScene);
   EXPECT_FALSE(std::filesystem::exists(s.path() + "/pwned"));
   ASSERT_TRUE(r.png.has_value());
-  EXPECT_EQ(*r.png, "not really a png");  // not a PNG, so passed on as it is
+  EXPECT_EQ(*r.png, png_of(64, 48));
+}
+
+TEST(RenderPov, AnImageThatIsNotThePngAskedForIsAToolFailure) {
+  Scratch s("povray_test");
+  ScopedEnv env("ORCHID_POVRAY", recording_povray(s, "not really a png, though long enough").c_str());
+  Problems problems;
+  EXPECT_FALSE(render_pov(kScene, {}, problems).png.has_value());
+  expect_one_problem(problems, ProblemKind::ToolFailed,
+                     "POV-Ray exited 0 but its image.png is not a 800 x 600 PNG: it does not start with the PNG signature");
+  Scratch t("povray_test");
+  ScopedEnv other("ORCHID_POVRAY", recording_povray(t, png_of(640, 480)).c_str());
+  Problems wrong_size;
+  EXPECT_FALSE(render_pov(kScene, {}, wrong_size).png.has_value());
+  expect_one_problem(wrong_size, ProblemKind::ToolFailed,
+                     "POV-Ray exited 0 but its image.png is not a 800 x 600 PNG: it is 640 x 480 pixels, not 800 x 600");
+}
+
+// The problems of a render by a stand-in POV-Ray running `body`, which gives no image.
+Problems problems_of_povray(const std::string& body) {
+  Scratch s("povray_test");
+  ScopedEnv env("ORCHID_POVRAY", program(s, "povray", body).c_str());
+  Problems problems;
+  EXPECT_FALSE(render_pov(kScene, {}, problems).png.has_value());
+  return problems;
+}
+
+TEST(RenderPov, APovrayKilledByTheFileSizeLimitIsAnIoError) {
+  expect_one_problem(problems_of_povray("kill -XFSZ $$\n"), ProblemKind::Io,
+                     "POV-Ray was stopped: the file-size limit (ulimit -f) was reached");
 }
 
 TEST(RenderPov, RendersFinalQualityOnOneThreadWithAntiAliasing) {
@@ -181,13 +231,12 @@ TEST(RenderPov, RunsInAFolderOfItsOwnWithACleanEnvironmentAndRemovesIt) {
 
 TEST(RenderPov, StripsTheRenderDateFromThePng) {
   Scratch s("povray_test");
-  const std::string signature("\x89PNG\r\n\x1a\n", 8), iend("\0\0\0\0IENDCRC!", 12);
-  const std::string fake = recording_povray(s, signature + std::string("\0\0\0\x07tIME1234567CRC!", 19) + iend);
+  const std::string fake = recording_povray(s, png_of(800, 600, chunk("tIME", "1234567")));
   ScopedEnv env("ORCHID_POVRAY", fake.c_str());
   Problems problems;
   const RenderResult r = render_pov(kScene, {}, problems);
   ASSERT_TRUE(r.png.has_value());
-  EXPECT_EQ(*r.png, signature + iend);
+  EXPECT_EQ(*r.png, png_of(800, 600));
 }
 
 TEST(RenderPov, AFailedRenderIsAToolFailureWithPovraysReasons) {
@@ -209,12 +258,8 @@ TEST(RenderPov, AFailedRenderIsAToolFailureWithPovraysReasons) {
 }
 
 TEST(RenderPov, NoImageIsAToolFailure) {
-  Scratch s("povray_test");
-  const std::string fake = program(s, "povray", "exit 0\n");
-  ScopedEnv env("ORCHID_POVRAY", fake.c_str());
-  Problems problems;
-  EXPECT_FALSE(render_pov(kScene, {}, problems).png.has_value());
-  expect_one_problem(problems, ProblemKind::ToolFailed, "POV-Ray failed (exit 0)");
+  expect_one_problem(problems_of_povray("exit 0\n"), ProblemKind::ToolFailed,
+                     "POV-Ray exited 0 but its image.png is not a 800 x 600 PNG: it is empty");
 }
 
 TEST(RenderPov, StopsARenderThatRunsOverItsTime) {
