@@ -48,6 +48,8 @@ add_executable(orchidc
   cli/render_png.cpp
 )
 target_link_libraries(orchidc PRIVATE orchid CLI11::CLI11)
+# Signals and outputs that would overwrite an input (DESIGN.md section 5).
+target_sources(orchidc PRIVATE cli/signals.cpp cli/same_file.cpp cli/standard_output.cpp)
 
 add_dependencies(orchidc orchidc-imaging)
 

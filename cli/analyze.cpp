@@ -9,6 +9,7 @@
 #include "load_flower.h"
 #include "outputs.h"
 #include "report.h"
+#include "same_file.h"
 
 namespace orchid::cli {
 int run_analyze(const AnalyzeArgs& args) {
@@ -18,6 +19,9 @@ int run_analyze(const AnalyzeArgs& args) {
                    out.c_str());
       return kUsage;
     }
+  std::vector<std::string> inputs = args.ops;
+  inputs.push_back(args.document);
+  if (const int refused = refuse_outputs_over_inputs("analyze", inputs, args.outputs)) return refused;
   Problems problems;
   auto flower = load_flower(args.document, args.ops, problems, true);
   if (!flower) return report(problems);

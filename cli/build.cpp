@@ -13,6 +13,7 @@
 #include "render/povray.h"
 #include "render_png.h"
 #include "report.h"
+#include "same_file.h"
 
 namespace orchid::cli {
 namespace {
@@ -41,6 +42,9 @@ int run_build(const BuildArgs& args) {
     }
     formats.push_back(*format);
   }
+  std::vector<std::string> inputs = args.ops;
+  inputs.push_back(args.document);
+  if (const int refused = refuse_outputs_over_inputs("build", inputs, args.outputs)) return refused;
 
   Problems problems;
   auto flower = load_flower(args.document, args.ops, problems);

@@ -1,7 +1,6 @@
 // orchidc compare A B: glTF against glTF (vertex order ignored, a tolerance), PNG against
 // PNG (through OpenImageIO, thresholds); exit 0 when equal, 1 when they differ.
-#include <unistd.h>
-
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -14,7 +13,9 @@
 #include "export/output_file.h"
 #include "imaging/imaging.h"
 #include "outputs.h"
+#include "render/temp_dir.h"
 #include "report.h"
+#include "same_file.h"
 
 namespace orchid::cli {
 namespace {
@@ -48,12 +49,16 @@ int compare_mesh_files(const CompareArgs& args) {
 
 int compare_image_files(const CompareArgs& args) {
   Problems problems;
-  // The difference image goes to a temporary beside its target, staged like any output.
+  // The difference image is written in a temporary folder (removed, even by a signal),
+  // then staged beside its target like any output.
+  std::optional<TempDir> folder = args.diff.empty() ? std::nullopt : TempDir::make("orchidc-compare");
   std::string diff_temp;
   if (!args.diff.empty()) {
-    const std::size_t slash = args.diff.find_last_of('/');
-    diff_temp = (slash == std::string::npos ? std::string(".") : args.diff.substr(0, slash)) + "/.orchidc-diff-" +
-                std::to_string(::getpid()) + ".png";
+    if (!folder) {
+      problems.add({ProblemKind::Io, args.diff, 0, 0, "", "cannot make a temporary folder for the difference image"});
+      return report(problems);
+    }
+    diff_temp = folder->path() + "/diff.png";
   }
   const std::optional<ImageComparison> compared = compare_images(args.a, args.b, args.threshold, diff_temp, problems);
   std::string diff_bytes;
@@ -62,8 +67,8 @@ int compare_image_files(const CompareArgs& args) {
     std::stringstream s;
     s << in.rdbuf();
     diff_bytes = s.str();
-    ::unlink(diff_temp.c_str());
   }
+  folder.reset();
   if (!compared) return report(problems);
   const ImageComparison& c = *compared;
   if (!c.same_size()) {
@@ -90,6 +95,16 @@ int compare_image_files(const CompareArgs& args) {
 }  // namespace
 
 int run_compare(const CompareArgs& args) {
+  // CLI11's range checks let NaN through (every comparison with it is false), and a NaN
+  // threshold makes identical files differ.
+  const auto refuse = [](const char* option, double value, const char* wanted) {
+    std::fprintf(stderr, "orchidc compare: error: %s must be %s, not %g\n", option, wanted, value);
+    return kUsage;
+  };
+  if (!std::isfinite(args.tolerance) || args.tolerance < 0)
+    return refuse("--tolerance", args.tolerance, "a distance in metres, 0 or more");
+  if (!(args.threshold >= 0 && args.threshold <= 1)) return refuse("--threshold", args.threshold, "from 0 to 1");
+  if (!(args.percent >= 0 && args.percent <= 100)) return refuse("--percent", args.percent, "from 0 to 100");
   const Kind ka = kind_of(args.a), kb = kind_of(args.b);
   if (ka == Kind::Unknown || ka != kb) {
     std::fprintf(stderr, "orchidc compare: error: compare two glTF files (.gltf, .glb) or two PNG files, "
@@ -100,6 +115,7 @@ int run_compare(const CompareArgs& args) {
     std::fprintf(stderr, "orchidc compare: error: --diff writes a difference image, for PNG files only\n");
     return kUsage;
   }
+  if (const int refused = refuse_outputs_over_inputs("compare", {args.a, args.b}, {args.diff})) return refused;
   return ka == Kind::Mesh ? compare_mesh_files(args) : compare_image_files(args);
 }
 

@@ -4,12 +4,16 @@
 // that includes CLI11, which costs seconds of compile time in every file that does.
 #include <cstdio>
 #include <exception>
+#include <iostream>
 #include <memory>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "signals.h"
+#include "standard_output.h"
 #include "version.h"
 
 namespace orchid::cli {
@@ -145,14 +149,21 @@ const char* const kAbout =
 // Parses and runs; CLI11's own exceptions are its way of saying help, version or a
 // usage error, and anything else escaping a command is a bug or memory running out.
 int parse_and_run(CLI::App& app, int argc, char** argv, const int& exit_code) {
+  // Help and version, taken from CLI11 as text and written checked (standard_output.h).
+  auto print = [&app](const CLI::Error& e) {
+    std::ostringstream out;
+    const int code = app.exit(e, out, std::cerr);
+    const std::string text = out.str();
+    return write_standard_output("", text.data(), text.size()) ? code : kIoError;
+  };
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return print(e);
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return print(e);
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return print(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return kUsage;
@@ -171,6 +182,7 @@ int parse_and_run(CLI::App& app, int argc, char** argv, const int& exit_code) {
 
 int main(int argc, char** argv) {
   using namespace orchid::cli;
+  install_signal_handlers();
   CLI::App app{kAbout, "orchidc"};
   app.set_version_flag("--version", std::string("orchidc ") + orchid::kOrchidVersion);
   app.require_subcommand(1);
@@ -197,5 +209,9 @@ int main(int argc, char** argv) {
                          "see orchidc --help)\n", argv[1]);
     return kUsage;
   }
-  return parse_and_run(app, argc, argv, exit_code);
+  const int code = parse_and_run(app, argc, argv, exit_code);
+  // Help, versions, check's "ok", compare's verdict: a success only if they were written.
+  if (code != kOk && code != kDiffer) return code;
+  const int written = finish_standard_output("");
+  return written != kOk ? written : code;
 }

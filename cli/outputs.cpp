@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "report.h"
+#include "standard_output.h"
 
 namespace orchid::cli {
 
@@ -13,11 +14,7 @@ bool ends_with(const std::string& s, const char* suffix) {
 
 int finish_outputs(OutputSet& files, const std::string& to_stdout, Problems& problems, const char* command) {
   if (!files.commit(problems)) return report(problems);
-  if (!to_stdout.empty() &&
-      (std::fwrite(to_stdout.data(), 1, to_stdout.size(), stdout) != to_stdout.size() || std::fflush(stdout) != 0)) {
-    std::fprintf(stderr, "orchidc %s: error: cannot write to standard output\n", command);
-    return kIoError;
-  }
+  if (!to_stdout.empty() && !write_standard_output(command, to_stdout.data(), to_stdout.size())) return kIoError;
   return kOk;
 }
 

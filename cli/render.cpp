@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "commands.h"
 #include "export/output_file.h"
@@ -11,6 +12,7 @@
 #include "outputs.h"
 #include "render_png.h"
 #include "report.h"
+#include "same_file.h"
 
 namespace orchid::cli {
 namespace {
@@ -63,6 +65,9 @@ int run_render(const RenderArgs& args) {
     std::fprintf(stderr, "orchidc render: error: the output must be a .png file, not '%s'\n", args.output.c_str());
     return kUsage;
   }
+  std::vector<std::string> inputs = args.ops;
+  inputs.push_back(args.document);
+  if (const int refused = refuse_outputs_over_inputs("render", inputs, {args.output, args.scene})) return refused;
   Problems problems;
   auto flower = load_flower(args.document, args.ops, problems);
   if (!flower) return report(problems);

@@ -4,12 +4,13 @@
 #include "commands.h"
 #include "document/schema.h"
 #include "exit_codes.h"
+#include "standard_output.h"
 
 namespace orchid::cli {
 
 int run_schema() {
   const auto text = orchid::json_schema();
-  return std::fwrite(text.data(), 1, text.size(), stdout) == text.size() && std::fflush(stdout) == 0 ? kOk : kIoError;
+  return write_standard_output("schema", text.data(), text.size()) ? kOk : kIoError;
 }
 
 }  // namespace orchid::cli

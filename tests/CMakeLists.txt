@@ -10,6 +10,7 @@ target_link_libraries(orchid_test_support PUBLIC orchid GTest::gtest)
 add_executable(orchid_tests
   base/source_file_test.cpp
   base/problems_test.cpp
+  base/cleanup_test.cpp
   geometry/polyline_test.cpp
   geometry/segment_grid_test.cpp
   geometry/ring_crossing_test.cpp
@@ -103,6 +104,8 @@ add_test(NAME assimp_imports COMMAND ${CMAKE_SOURCE_DIR}/tests/assimp_test.sh ${
 add_test(NAME threejs_imports COMMAND ${CMAKE_SOURCE_DIR}/tests/threejs_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME render COMMAND ${CMAKE_SOURCE_DIR}/tests/render_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME compare COMMAND ${CMAKE_SOURCE_DIR}/tests/compare_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
+add_test(NAME signals COMMAND ${CMAKE_SOURCE_DIR}/tests/signals_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
+add_test(NAME outputs COMMAND ${CMAKE_SOURCE_DIR}/tests/outputs_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 
 # Every reader has a fuzz target; here its corpus (samples, known-bad inputs, past
 # crashes, goldens) is replayed on every test run, and scripts/fuzz runs it under libFuzzer.

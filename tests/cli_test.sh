@@ -30,7 +30,7 @@ echo old >"$tmp/keep.glb"
 expect_exit "bad data is a data error" 65 "$orchidc" build "$bad_doc" -o "$tmp/keep.glb"
 grep -qE "^.*self-crossing.json:[0-9]+:[0-9]+: error: component 'bow': " "$tmp/err" && ok "the error names file, line, column and component" || bad "error format: $(cat "$tmp/err")"
 [ "$(cat "$tmp/keep.glb")" = old ] && ok "a failed build leaves the old output untouched" || bad "a failed build clobbered the old output"
-[ -z "$(ls -A "$tmp" | grep tmp-)" ] && ok "a failed build leaves no temporary file" || bad "a temporary file was left behind"
+[ -z "$(ls -A "$tmp" | grep -e tmp- -e "^\.orchidc-")" ] && ok "a failed build leaves no temporary file" || bad "a temporary file was left behind"
 
 expect_exit "an output in a missing folder cannot be created" 73 "$orchidc" build "$sample" -o "$tmp/no/such/dir/a.glb"
 mkdir "$tmp/folder.glb"
