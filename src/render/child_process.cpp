@@ -24,13 +24,21 @@ std::vector<char*> c_strings(std::vector<std::string>& strings) {
 
 // In the child: a process group of its own, into the folder, its log to a file, then the
 // program, dying with orchidc. Only async-signal-safe calls between fork and exec. The
-// child gets the signals orchidc held off or ignored back: SIGXFSZ at its default, so a
-// POV-Ray that meets the file-size limit dies of it and says so (render/povray.cpp).
+// child gets the signals orchidc held off, handled or ignored back at their defaults
+// (those ignored when orchidc started stay ignored): SIGXFSZ too, so a POV-Ray that meets
+// the file-size limit dies of it and says so (render/povray.cpp).
 [[noreturn]] void become_child(const ChildRun& run, pid_t parent, char* const* argv, char* const* envp) {
   ::setpgid(0, 0);
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (::getppid() != parent) ::_exit(127);  // orchidc died before the line above
   ::signal(SIGXFSZ, SIG_DFL);
+  // orchidc's handlers must not run here: they would remove orchidc's own files.
+  std::size_t count = 0;
+  const int* signals = cleanup::terminating_signals(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    struct sigaction now {};
+    if (::sigaction(signals[i], nullptr, &now) == 0 && now.sa_handler != SIG_IGN) ::signal(signals[i], SIG_DFL);
+  }
   sigset_t none;
   sigemptyset(&none);
   ::sigprocmask(SIG_SETMASK, &none, nullptr);
