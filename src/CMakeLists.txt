@@ -16,7 +16,7 @@ function(orchid_stage stage)
 endfunction()
 
 # Problems with a place, source files, the version: what every stage may report with.
-orchid_stage(base SOURCES base/source_file.cpp base/problems.cpp)
+orchid_stage(base SOURCES base/source_file.cpp base/problems.cpp base/input_file.cpp)
 target_include_directories(orchid_base PUBLIC ${ORCHID_GENERATED}/version)  # version.h
 
 orchid_stage(geometry SOURCES
@@ -119,6 +119,8 @@ orchid_stage(scene SOURCES
 orchid_stage(export SOURCES
   export/gltf_writer.cpp
   export/gltf_reader.cpp
+  export/gltf_uris.cpp
+  export/gltf_json_check.cpp
   export/pov_writer.cpp
   export/analysis_writer.cpp
   export/output_file.cpp

@@ -10,6 +10,7 @@ target_link_libraries(orchid_test_support PUBLIC orchid GTest::gtest)
 add_executable(orchid_tests
   base/source_file_test.cpp
   base/problems_test.cpp
+  base/input_file_test.cpp
   geometry/polyline_test.cpp
   geometry/segment_grid_test.cpp
   geometry/ring_crossing_test.cpp
@@ -70,6 +71,7 @@ add_executable(orchid_tests
   export/pov_writer_test.cpp
   export/output_file_test.cpp
   export/gltf_reader_test.cpp
+  export/gltf_uris_test.cpp
   export/analysis_writer_test.cpp
   scene/view_test.cpp
   scene/quality_test.cpp

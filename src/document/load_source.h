@@ -9,7 +9,8 @@
 
 namespace orchid {
 
-// Loads a whole file. A missing or unreadable file is a CannotOpen problem, a read that
+// Loads a whole file through read_input_file (base/input_file.h): a missing, unreadable
+// or not regular file (a FIFO, a folder) is a CannotOpen problem, a read that
 // fails part way an Io problem, a file over `max_bytes` a BadInput problem.
 std::optional<SourceFile> load_source(const std::string& path, std::size_t max_bytes, Problems& problems);
 

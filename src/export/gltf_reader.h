@@ -1,10 +1,15 @@
 // Reading glTF back (any glTF 2.0 file, not only orchidc's), for `orchidc compare`.
+// Its inputs come from anywhere (users' CI), so every file goes through the one door
+// (base/input_file.h) and every count is checked against a stated limit before it is
+// read (DESIGN.md section 5).
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "base/input_file.h"
 #include "base/problems.h"
 #include "geometry/mesh.h"
 
@@ -18,14 +23,30 @@ struct NamedMesh {
   std::vector<Triangle> triangles;
 };
 
+// What one glTF may hold. Past a limit the glTF is refused, naming the number and the
+// limit; each is ten times anything orchidc writes (256 parts of 16k vertices).
+struct GltfLimits {
+  std::size_t max_bytes = std::size_t{256} << 20;  // the file and every file it names, together
+  std::size_t max_nodes = std::size_t{1} << 16;    // nodes in the file, and node visits in all scenes
+  std::size_t max_primitives = std::size_t{1} << 16;  // triangle primitives read (each instance counts)
+  std::size_t max_vertices = std::size_t{1} << 22;    // positions read, in all
+  std::size_t max_indices = std::size_t{3} << 23;     // indices read, in all (8M triangles)
+};
+
 // The meshes of the default scene (or of every scene's nodes, if there is no default),
-// in node order. Problems: CannotOpen, or BadInput with tinygltf's message.
-std::optional<std::vector<NamedMesh>> read_gltf_meshes(const std::string& path, Problems& problems);
+// in node order. Buffer and image uris resolve inside the file's folder or one of
+// `assets`. Problems: CannotOpen; BadInput with tinygltf's message, a refused uri, a
+// count past a limit, or "malformed glTF: ..." (nodes that are not strict trees,
+// accessors that do not fit their buffers).
+std::optional<std::vector<NamedMesh>> read_gltf_meshes(const std::string& path, Problems& problems,
+                                                       const std::vector<std::string>& assets = {},
+                                                       const GltfLimits& limits = {});
 
 // The same from bytes in memory (binary glTF when they start with "glTF"); `name` is
-// used in messages, and external buffers are read from `folder` (the file's own folder
-// for read_gltf_meshes; pass "" to refuse them).
+// used in messages, and external files are read from `folders` (folders_of(path) for
+// read_gltf_meshes; an empty InputFolders refuses them).
 std::optional<std::vector<NamedMesh>> read_gltf_meshes_from_memory(const std::string& bytes, const std::string& name,
-                                                                   const std::string& folder, Problems& problems);
+                                                                   const InputFolders& folders, Problems& problems,
+                                                                   const GltfLimits& limits = {});
 
 }  // namespace orchid

@@ -84,7 +84,7 @@ std::string one_triangle(const std::function<void(nlohmann::json&)>& edit = {},
 }
 
 std::optional<std::vector<NamedMesh>> read(const std::string& bytes, Problems& problems) {
-  return read_gltf_meshes_from_memory(bytes, "t.gltf", "", problems);
+  return read_gltf_meshes_from_memory(bytes, "t.gltf", {}, problems);
 }
 
 // Refused, with one BadInput problem naming the file whose message contains `says`.
@@ -127,7 +127,7 @@ TEST(ReadGltf, ReadsBackWhatTheWriterWroteExactly) {
 TEST(ReadGltf, ReadsBackAGlbExactly) {
   const Flower flower = two_parts();
   Problems problems;
-  const auto meshes = read_gltf_meshes_from_memory(test::written_gltf(flower, GltfContainer::Binary), "t.glb", "", problems);
+  const auto meshes = read_gltf_meshes_from_memory(test::written_gltf(flower, GltfContainer::Binary), "t.glb", {}, problems);
   ASSERT_TRUE(meshes.has_value());
   expect_same_as_flower(*meshes, flower);
 }
@@ -153,7 +153,7 @@ TEST(ReadGltf, AMissingFileCannotBeOpened) {
   ASSERT_EQ(problems.list().size(), 1u);
   EXPECT_EQ(problems.list()[0].kind, ProblemKind::CannotOpen);
   EXPECT_EQ(problems.list()[0].file, path);
-  EXPECT_EQ(format_problem(problems.list()[0]), path + ": error: cannot open");
+  EXPECT_EQ(format_problem(problems.list()[0]), path + ": error: cannot open: No such file or directory");
 }
 
 TEST(ReadGltf, ReadsAHandMadeTriangle) {
@@ -172,7 +172,7 @@ TEST(ReadGltf, RefusesAGlbCutShort) {
   const std::string glb = test::written_gltf(two_parts(), GltfContainer::Binary);
   for (std::size_t keep : {glb.size() - 4, glb.size() / 2, std::size_t{20}, std::size_t{4}}) {
     SCOPED_TRACE(keep);
-    expect_refused(glb.substr(0, keep), "not a glTF file tinygltf can read: ");
+    expect_refused(glb.substr(0, keep), "");  // by tinygltf, or by the check of the BIN chunk before it
   }
 }
 
@@ -187,7 +187,7 @@ TEST(ReadGltf, RefusesWhatIsNotGltf) {
   expect_refused("glTF but not really", "not a glTF file tinygltf can read");
 }
 
-const char* kDoesNotFit = "accessors, indices or nodes that do not fit";
+const char* kDoesNotFit = "malformed glTF: ";
 
 TEST(ReadGltf, RefusesAnAccessorLongerThanItsView) {
   expect_refused(one_triangle([](nlohmann::json& j) { j["accessors"][0]["count"] = 4; }), kDoesNotFit);
@@ -222,7 +222,7 @@ TEST(ReadGltf, RefusesSparseAccessors) {
                                                   {"indices", {{"bufferView", 1}, {"componentType", 5123}}},
                                                   {"values", {{"bufferView", 0}}}};
                  }),
-                 "sparse accessors");
+                 "accessor 0 is sparse, which orchidc compare does not read");
 }
 
 TEST(ReadGltf, RefusesANodeThatIsNotThere) {
@@ -305,6 +305,149 @@ TEST(ReadGltf, WithoutIndicesTakesTheVerticesInThrees) {
       read(one_triangle([](nlohmann::json& j) { j["meshes"][0]["primitives"][0].erase("indices"); }), problems);
   ASSERT_TRUE(meshes.has_value());
   EXPECT_EQ((*meshes)[0].triangles, (std::vector<Triangle>{{0, 1, 2}}));
+}
+
+// Issue 10: nodes that are not strict trees are malformed, found in one pass, not by a
+// counter running out while the same nodes are unrolled again and again.
+TEST(ReadGltf, RefusesANodeThatIsItsOwnChild) {
+  expect_refused(one_triangle([](nlohmann::json& j) { j["nodes"][0]["children"] = {0}; }),
+                 "malformed glTF: node 0 is its own child");
+}
+
+TEST(ReadGltf, RefusesANodeWithTwoParents) {
+  expect_refused(one_triangle([](nlohmann::json& j) {
+                   j["nodes"].push_back({{"children", {0}}});
+                   j["nodes"].push_back({{"children", {0}}});
+                   j["scenes"][0]["nodes"] = {1, 2};
+                 }),
+                 "malformed glTF: node 0 has two parents, nodes 1 and 2");
+  // A diamond 40 levels deep would be 2^40 paths if it were unrolled.
+  expect_refused(one_triangle([](nlohmann::json& j) {
+                   for (int i = 1; i <= 40; ++i) j["nodes"].push_back({{"children", {i == 40 ? 0 : i + 1, i == 40 ? 0 : i + 1}}});
+                   j["scenes"][0]["nodes"] = {1};
+                 }),
+                 "has two parents");
+}
+
+TEST(ReadGltf, RefusesANodeListedTwiceInAScene) {
+  expect_refused(one_triangle([](nlohmann::json& j) { j["scenes"][0]["nodes"] = std::vector<int>(5000, 0); }),
+                 "malformed glTF: scene 0 reaches node 0 twice");
+}
+
+TEST(ReadGltf, RefusesAChildThatIsNotANode) {
+  expect_refused(one_triangle([](nlohmann::json& j) { j["nodes"][0]["children"] = {7}; }), "");
+}
+
+TEST(ReadGltf, RefusesASceneRootThatIsAChild) {
+  expect_refused(one_triangle([](nlohmann::json& j) {
+                   j["nodes"].push_back({{"children", {0}}});
+                   j["scenes"][0]["nodes"] = {1, 0};
+                 }),
+                 "malformed glTF: scene 0 lists node 0, a child of node 1, as a root");
+}
+
+TEST(ReadGltf, ANodeMayBeInTwoScenes) {
+  Problems problems;
+  const auto meshes = read(one_triangle([](nlohmann::json& j) {
+                             j.erase("scene");
+                             j["scenes"].push_back({{"nodes", {0}}});
+                           }),
+                           problems);
+  ASSERT_TRUE(meshes.has_value()) << problems.list()[0].message;
+  EXPECT_EQ(meshes->size(), 2u);  // once per scene, as before
+}
+
+// Counts past GltfLimits are refused with the number and the limit, before the memory
+// they would take is asked for.
+TEST(ReadGltf, RefusesMoreNodesThanTheLimit) {
+  const std::string many = one_triangle([](nlohmann::json& j) {
+    for (int i = 0; i < 100000; ++i) j["nodes"].push_back({{"mesh", 0}});
+  });
+  expect_refused(many, "the glTF has more than 65536 nodes, the limit");
+  Problems problems;
+  GltfLimits limits;
+  limits.max_nodes = 2;
+  EXPECT_FALSE(read_gltf_meshes_from_memory(one_triangle([](nlohmann::json& j) {
+                                              j["nodes"].push_back({{"mesh", 0}});
+                                              j["nodes"].push_back({{"mesh", 0}});
+                                            }),
+                                            "t.gltf", {}, problems, limits));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems.list()[0].message, "the glTF has more than 2 nodes, the limit");
+}
+
+TEST(ReadGltf, RefusesMoreVerticesOrIndicesThanTheLimit) {
+  GltfLimits limits;
+  limits.max_vertices = 5;  // the one triangle, twice, is 6
+  Problems problems;
+  const std::string twice = one_triangle([](nlohmann::json& j) {
+    j["nodes"].push_back({{"mesh", 0}});
+    j["scenes"][0]["nodes"] = {0, 1};
+  });
+  EXPECT_FALSE(read_gltf_meshes_from_memory(twice, "t.gltf", {}, problems, limits));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems.list()[0].message, "the glTF has more than 5 vertices, the limit (accessor 0 alone has 3)");
+  limits = {};
+  limits.max_indices = 3;
+  Problems indices;
+  EXPECT_FALSE(read_gltf_meshes_from_memory(twice, "t.gltf", {}, indices, limits));
+  ASSERT_EQ(indices.size(), 1u);
+  EXPECT_NE(indices.list()[0].message.find("more than 3 indices"), std::string::npos);
+  limits = {};
+  limits.max_primitives = 1;
+  Problems primitives;
+  EXPECT_FALSE(read_gltf_meshes_from_memory(twice, "t.gltf", {}, primitives, limits));
+  ASSERT_EQ(primitives.size(), 1u);
+  EXPECT_EQ(primitives.list()[0].message, "the glTF has more than 1 triangle primitives, the limit");
+}
+
+TEST(ReadGltf, RefusesAFileOverTheByteLimit) {
+  GltfLimits limits;
+  limits.max_bytes = 100;
+  Problems problems;
+  EXPECT_FALSE(read_gltf_meshes_from_memory(one_triangle(), "t.gltf", {}, problems, limits));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems.list()[0].message.find("bytes, more than the limit of 100"), std::string::npos);
+}
+
+// tinygltf walks nested JSON recursively: a million-deep array was a SIGSEGV.
+TEST(ReadGltf, RefusesJsonNestedTooDeepBeforeTinygltfSeesIt) {
+  std::string deep = one_triangle();
+  deep.pop_back();
+  deep += ", \"extras\": " + std::string(200000, '[') + std::string(200000, ']') + "}";
+  expect_refused(deep, "the glTF's JSON nests arrays and objects more than 64 deep, the limit");
+}
+
+TEST(ReadGltf, RefusesJsonOfTooManyValues) {
+  expect_refused(one_triangle([](nlohmann::json& j) { j["extras"] = std::vector<int>(1 << 21, 0); }),
+                 "the glTF's JSON has more than 2097152 values, the limit");
+}
+
+// tinygltf 2.7 checks a BIN chunk's length without its 8-byte header, and then copies
+// the buffer from up to 8 bytes past the end.
+TEST(ReadGltf, RefusesAGlbWhoseBinChunkRunsPastItsEnd) {
+  std::string glb = test::written_gltf(two_parts(), GltfContainer::Binary);
+  std::uint32_t json_length;
+  std::memcpy(&json_length, glb.data() + 12, 4);
+  std::uint32_t bin_length;
+  std::memcpy(&bin_length, glb.data() + 20 + json_length, 4);
+  bin_length += 8;  // claims its own header as data
+  std::memcpy(glb.data() + 20 + json_length, &bin_length, 4);
+  Problems problems;
+  EXPECT_FALSE(read_gltf_meshes_from_memory(glb, "t.glb", {}, problems).has_value());
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems.list()[0].message.find("BIN chunk of " + std::to_string(bin_length) + " bytes runs past its end"),
+            std::string::npos)
+      << problems.list()[0].message;
+}
+
+TEST(ReadGltf, CutsAndEscapesWhatTinygltfSays) {
+  Problems problems;
+  const std::string uri = "data:application/octet-stream;base64,\x1b[31m" + std::string(100000, '!');
+  EXPECT_FALSE(read(one_triangle([&](nlohmann::json& j) { j["buffers"][0]["uri"] = uri; }), problems));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_LT(problems.list()[0].message.size(), 300u);
+  EXPECT_EQ(problems.list()[0].message.find('\x1b'), std::string::npos);
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace orchid;
   const std::string bytes(reinterpret_cast<const char*>(data), size);
   Problems problems;
-  if (auto meshes = read_gltf_meshes_from_memory(bytes, "fuzz.glb", "", problems)) {
+  if (auto meshes = read_gltf_meshes_from_memory(bytes, "fuzz.glb", {}, problems)) {
     std::size_t vertices = 0;
     for (const NamedMesh& m : *meshes) vertices += m.positions.size();
     if (vertices < 20000) (void)compare_meshes(*meshes, *meshes, 1e-6);
