@@ -23,6 +23,12 @@ if(ORCHID_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(ORCHID_FUZZ)
+  # Every stage the fuzz targets link is instrumented too: coverage for libFuzzer to
+  # steer by, and sanitizer reports from inside the readers, not only from the targets.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(TinyGLTF REQUIRED)

@@ -128,7 +128,7 @@ orchid_stage(export SOURCES
 target_link_libraries(orchid_export PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 
 # Loads orchidc-imaging.so on demand: no OpenImageIO here (see the module below).
-orchid_stage(imaging SOURCES imaging/imaging.cpp DEPENDS base)
+orchid_stage(imaging SOURCES imaging/image_header.cpp imaging/imaging.cpp DEPENDS base)
 target_link_libraries(orchid_imaging PRIVATE ${CMAKE_DL_LIBS})
 
 orchid_stage(render SOURCES

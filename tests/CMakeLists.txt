@@ -76,6 +76,7 @@ add_executable(orchid_tests
   scene/view_test.cpp
   scene/quality_test.cpp
   scene/camera_test.cpp
+  imaging/image_header_test.cpp
   imaging/imaging_test.cpp
   render/png_chunks_test.cpp
   render/temp_dir_test.cpp
@@ -105,10 +106,11 @@ add_test(NAME assimp_imports COMMAND ${CMAKE_SOURCE_DIR}/tests/assimp_test.sh ${
 add_test(NAME threejs_imports COMMAND ${CMAKE_SOURCE_DIR}/tests/threejs_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME render COMMAND ${CMAKE_SOURCE_DIR}/tests/render_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME compare COMMAND ${CMAKE_SOURCE_DIR}/tests/compare_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
+add_test(NAME hostile_inputs COMMAND ${CMAKE_SOURCE_DIR}/tests/hostile_inputs_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 
 # Every reader has a fuzz target; here its corpus (samples, known-bad inputs, past
 # crashes, goldens) is replayed on every test run, and scripts/fuzz runs it under libFuzzer.
-foreach(target fuzz_document fuzz_gltf)
+foreach(target fuzz_document fuzz_gltf fuzz_png)
   add_executable(${target}_replay fuzz/${target}.cpp fuzz/replay_main.cpp)
   target_link_libraries(${target}_replay PRIVATE orchid)
   if(ORCHID_FUZZ)
@@ -120,7 +122,8 @@ foreach(target fuzz_document fuzz_gltf)
 endforeach()
 add_test(NAME fuzz_document_corpus COMMAND fuzz_document_replay ${CMAKE_SOURCE_DIR}/samples
          ${CMAKE_SOURCE_DIR}/tests/data/bad ${CMAKE_SOURCE_DIR}/tests/data/fuzz)
-add_test(NAME fuzz_gltf_corpus COMMAND fuzz_gltf_replay ${CMAKE_SOURCE_DIR}/golden)
+add_test(NAME fuzz_gltf_corpus COMMAND fuzz_gltf_replay ${CMAKE_SOURCE_DIR}/golden ${CMAKE_SOURCE_DIR}/tests/data/hostile)
+add_test(NAME fuzz_png_corpus COMMAND fuzz_png_replay ${CMAKE_SOURCE_DIR}/golden/renders ${CMAKE_SOURCE_DIR}/tests/data/hostile)
 
 # The stages' order, as the build enforces it, and the include graph as a newcomer reads it.
 add_subdirectory(layering)

@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 
+#include "base/input_file.h"
 #include "imaging/module_abi.h"
 
 namespace orchid {
@@ -48,6 +49,19 @@ const Module& module() {
   return m;
 }
 
+// An image file's bytes, through the one door for input files, and a PNG's declared
+// size checked before OpenImageIO sees it.
+std::optional<std::string> image_bytes(const std::string& path, const ImageLimits& limits, Problems& problems) {
+  std::optional<std::string> bytes = read_input_file(path, limits.max_file_bytes, problems);
+  if (!bytes) return std::nullopt;
+  std::string why;
+  if (const std::optional<PngHeader> h = png_header(*bytes, why))
+    why = image_size_refusal(h->width, h->height, h->channels, limits);
+  if (why.empty()) return bytes;
+  problems.add({ProblemKind::BadInput, path, 0, 0, "", why});
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::string imaging_module_path() {
@@ -59,19 +73,24 @@ std::string imaging_module_path() {
 }
 
 std::optional<ImageComparison> compare_images(const std::string& a, const std::string& b, double threshold,
-                                              const std::string& diff_path, Problems& problems) {
+                                              const std::string& diff_path, Problems& problems,
+                                              const ImageLimits& limits) {
   const Module& m = module();
   if (!m.compare) {
     problems.add({ProblemKind::MissingTool, "", 0, 0, "", m.error});
     return std::nullopt;
   }
+  const std::optional<std::string> bytes_a = image_bytes(a, limits, problems);
+  const std::optional<std::string> bytes_b = image_bytes(b, limits, problems);
+  if (!bytes_a || !bytes_b) return std::nullopt;
+  const OrchidImageBytes in_a{a.c_str(), bytes_a->data(), bytes_a->size()};
+  const OrchidImageBytes in_b{b.c_str(), bytes_b->data(), bytes_b->size()};
   OrchidImageCompare out{};
-  if (!m.compare(a.c_str(), b.c_str(), threshold, diff_path.c_str(), &out)) {
+  if (!m.compare(&in_a, &in_b, threshold, diff_path.c_str(), limits.max_side, limits.max_values, &out)) {
     const std::string file = out.failed_image == 1 ? a : out.failed_image == 2 ? b : out.failed_image == 3 ? diff_path : "";
     const ProblemKind kind = out.failed_image == 0   ? ProblemKind::ToolFailed
                              : out.failed_image == 3 ? ProblemKind::CannotCreate
-                             : ::access(file.c_str(), R_OK) != 0 ? ProblemKind::CannotOpen
-                                                                 : ProblemKind::BadInput;
+                                                     : ProblemKind::BadInput;
     problems.add({kind, file, 0, 0, "", std::string("cannot read the image: ") + out.error});
     return std::nullopt;
   }

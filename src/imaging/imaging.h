@@ -8,6 +8,7 @@
 #include <string>
 
 #include "base/problems.h"
+#include "imaging/image_header.h"
 
 namespace orchid {
 
@@ -21,13 +22,16 @@ struct ImageComparison {
 };
 
 // Compares two image files channel by channel. With `diff_path`, also writes the
-// absolute difference, brightened four times, as a PNG there. A missing module is a
-// MissingTool problem, an unreadable image a CannotOpen or BadInput problem, a diff
+// absolute difference, brightened four times, as a PNG there. Each file is read through
+// the one door for input files (base/input_file.h) and its declared size checked against
+// `limits` before a pixel is decoded. A missing module is a MissingTool problem, an
+// unreadable image a CannotOpen or BadInput problem, one past the limits BadInput, a diff
 // that cannot be written a CannotCreate problem: then nullopt. Images of different
 // sizes or channel counts are not a problem: the result says so (same_size,
 // same_channels) and measures nothing else.
 std::optional<ImageComparison> compare_images(const std::string& a, const std::string& b, double threshold,
-                                              const std::string& diff_path, Problems& problems);
+                                              const std::string& diff_path, Problems& problems,
+                                              const ImageLimits& limits = {});
 
 // Where the module is looked for: $ORCHID_IMAGING_MODULE, else orchidc-imaging.so
 // beside the running executable, else ../lib/orchidc/ from it.

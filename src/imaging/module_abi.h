@@ -2,9 +2,13 @@
 // so that no C++ or OpenImageIO type crosses the dlopen boundary).
 #pragma once
 
+#include <stddef.h>
+
 extern "C" {
 
-#define ORCHID_IMAGING_ABI 2
+// 3: images are passed as bytes read through orchidc's one door for input files
+// (base/input_file.h), with the largest number of values the module may decode.
+#define ORCHID_IMAGING_ABI 3
 
 struct OrchidImageCompare {
   int width_a, height_a, width_b, height_b, channels_a, channels_b;
@@ -15,7 +19,17 @@ struct OrchidImageCompare {
   char error[512];    // what went wrong, when the call returns 0
 };
 
+// An image file's bytes; `name` (its path) tells OpenImageIO its format by extension.
+struct OrchidImageBytes {
+  const char* name;
+  const void* data;
+  size_t size;
+};
+
 typedef int (*OrchidImagingAbi)(void);
-typedef int (*OrchidCompareImages)(const char* a, const char* b, double threshold, const char* diff_path,
+// Decodes no image whose width x height x channels is over `max_values` (the module
+// checks the declared size before it reads a pixel) or either side over `max_side`.
+typedef int (*OrchidCompareImages)(const struct OrchidImageBytes* a, const struct OrchidImageBytes* b, double threshold,
+                                   const char* diff_path, long long max_side, long long max_values,
                                    struct OrchidImageCompare* out);
 }

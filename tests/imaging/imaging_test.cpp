@@ -10,6 +10,8 @@
 #include <sanitizer/lsan_interface.h>
 #endif
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -90,7 +92,8 @@ void expect_one_problem(const Problems& problems, ProblemKind kind, const std::s
   ASSERT_EQ(problems.list().size(), 1u);
   EXPECT_EQ(problems.list()[0].kind, kind);
   EXPECT_EQ(problems.list()[0].file, file);
-  EXPECT_EQ(problems.list()[0].message.rfind("cannot read the image: ", 0), 0u) << problems.list()[0].message;
+  const char* says = kind == ProblemKind::CannotOpen ? "cannot open: " : "cannot read the image: ";
+  EXPECT_EQ(problems.list()[0].message.rfind(says, 0), 0u) << problems.list()[0].message;
 }
 
 // A 16 x 8 gradient, opaque where there is alpha.
@@ -223,6 +226,39 @@ TEST_F(CompareImages, WhatIsNotAnImageIsBadInput) {
   const std::string a = s.png("a.png", gradient()), b = s.write("b.png", "this is text, not a PNG\n");
   EXPECT_FALSE(compare_images(a, b, 0.1, "", problems).has_value());
   expect_one_problem(problems, ProblemKind::BadInput, b);
+}
+
+// Issue 10: the declared size is checked before a pixel is decoded; a PNG of 100000 x
+// 100000 pixels made OpenImageIO ask for 120 GB and crash.
+TEST_F(CompareImages, RefusesAPngDeclaredTooBigBeforeDecodingIt) {
+  std::string huge = png_bytes(Image(1, 1, 3, 0));
+  huge.replace(16, 8, be32(100000) + be32(100000));  // IHDR's width and height; its CRC is now wrong too
+  const std::string a = s.write("huge.png", huge), b = s.png("b.png", gradient());
+  EXPECT_FALSE(compare_images(a, b, 0.1, "", problems).has_value());
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems.list()[0].kind, ProblemKind::BadInput);
+  EXPECT_EQ(format_problem(problems.list()[0]),
+            a + ": error: the image is 100000 x 100000 pixels, more than the limit of 16384 on a side");
+}
+
+TEST_F(CompareImages, ChecksTheSizeOfOtherFormatsInTheModule) {
+  // A binary PNM (not a PNG, so only the module can see its size), 16 x 8 grey.
+  const std::string pnm = s.write("a.pgm", "P5\n16 8\n255\n" + std::string(16 * 8, '\x40'));
+  ImageLimits limits;
+  limits.max_side = 8;
+  EXPECT_FALSE(compare_images(pnm, pnm, 0.1, "", problems, limits).has_value());
+  expect_one_problem(problems, ProblemKind::BadInput, pnm);
+  EXPECT_NE(problems.list()[0].message.find("the image is 16 x 8 pixels of 1 channels"), std::string::npos)
+      << problems.list()[0].message;
+  Problems fine;
+  EXPECT_TRUE(compare_images(pnm, pnm, 0.1, "", fine).has_value());
+}
+
+TEST_F(CompareImages, AFifoIsRefusedAtOnce) {
+  const std::string fifo = s.file("fifo.png"), b = s.png("b.png", gradient());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_FALSE(compare_images(fifo, b, 0.1, "", problems).has_value());  // on main: blocked for ever
+  expect_one_problem(problems, ProblemKind::CannotOpen, fifo);
 }
 
 TEST_F(CompareImages, APngCutShortIsBadInput) {
