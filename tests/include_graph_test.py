@@ -6,7 +6,12 @@
   enforces by include roots);
 - no two files include each other, directly or round a longer loop;
 - each heavy dependency is behind one door: CGAL in src/cgal/cgal.cpp, tinygltf in the
-  glTF writer and reader, OpenImageIO in the image module, CLI11 in cli/main.cpp.
+  glTF writer and reader, OpenImageIO in the image module, CLI11 in cli/main.cpp;
+- input files have one door too (issue 10, DESIGN.md section 5): only src/base/input_file.cpp
+  opens files to read them (regular files only, never blocking, size-checked, names inside
+  an input kept in its folder), so that every reader added later (SVG, textures, gallery
+  manifests) gets the same rules. The few files that open other things say why below;
+  tinygltf and OpenImageIO are handed callbacks and bytes, never a path to open.
 Prints one line per finding and exits 1 if there is any."""
 import pathlib
 import re
@@ -19,6 +24,34 @@ DOORS = {
     "OpenImageIO/": {"src/imaging/oiio_module.cpp"},
     "CLI/": {"cli/main.cpp"},
 }
+
+# What opens a file, a folder or a process's output: POSIX, C and C++ streams, and the
+# tinygltf and OpenImageIO calls that would open a path themselves.
+OPENERS = re.compile(
+    r"::open\s*\(|\bopen(at2?|dir)\s*\(|\bfdopendir\s*\(|\bf?reopen\s*\(|\bfopen\s*\(|\bpopen\s*\("
+    r"|\b(i|o)?fstream\b|\bFILE\s*\*|directory_iterator|LoadASCIIFromFile|LoadBinaryFromFile"
+    r"|tinygltf::ReadWholeFile|ImageInput::open|ImageBuf\s+\w+\s*\(\s*\w")
+OPENER_DOORS = {
+    "src/base/input_file.cpp": "the one door for input files",
+    "src/export/output_file.cpp": "outputs, staged and renamed into place",
+    "src/render/child_process.cpp": "the child's log and /dev/null",
+    "src/render/temp_dir.cpp": "its own temporary folder",
+    "src/render/povray.cpp": "the scene it writes and the PNG POV-Ray renders, in its own temporary folder",
+    "cli/compare.cpp": "the difference image it staged itself",
+    "src/imaging/oiio_module.cpp": "OpenImageIO, reading the bytes it is handed (an IOMemReader proxy)",
+}
+
+
+def opener_findings(path, text):
+    """Lines of `path` that open a file though it is not one of OPENER_DOORS."""
+    if path in OPENER_DOORS:
+        return []
+    found = []
+    for line_no, line in enumerate(text.splitlines(), 1):
+        if OPENERS.search(line.split("//")[0]):
+            found.append(f"{path}:{line_no}: opens a file; read inputs through src/base/input_file.h "
+                         f"(read_input_file, read_inner_file): {line.strip()[:80]}")
+    return found
 
 
 def stages():
@@ -63,6 +96,7 @@ def main():
     for path in sources():
         text = (root / path).read_text()
         graph[path] = []
+        findings += opener_findings(path, text)
         stage = path.split("/")[1] if path.startswith("src/") else "cli"
         for line_no, line in enumerate(text.splitlines(), 1):
             m = re.match(r'\s*#\s*include\s*"([^"]+)"', line)
