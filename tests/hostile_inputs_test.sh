@@ -38,8 +38,8 @@ refused "a node that is its own child" 65 "malformed glTF: node 0 is its own chi
 refused "a node with two parents" 65 "has two parents" "$orchidc" compare "$h/node-two-parents.gltf" "$tmp/m.gltf"
 refused "a node listed many times" 65 "reaches node 0 twice" "$orchidc" compare "$h/node-listed-twice.gltf" "$tmp/m.gltf"
 refused "a child that is not a node" 65 "malformed glTF" "$orchidc" compare "$h/node-child-out-of-range.gltf" "$tmp/m.gltf"
-refused "an accessor count of 2^62" 65 "more than its buffer view holds" "$orchidc" compare "$h/accessor-count-2-62.gltf" "$tmp/m.gltf"
-refused "an accessor count that wraps" 65 "more than its buffer view holds" "$orchidc" compare "$h/accessor-count-wraps.gltf" "$tmp/m.gltf"
+refused "an accessor count of 2^62" 65 "the limit (accessor 0 alone has 4611686018427387904)" "$orchidc" compare "$h/accessor-count-2-62.gltf" "$tmp/m.gltf"
+refused "an accessor count that wraps" 65 "the limit (accessor 0 alone has 6148914691236517206)" "$orchidc" compare "$h/accessor-count-wraps.gltf" "$tmp/m.gltf"
 refused "JSON nested too deep" 65 "nests arrays and objects more than 64 deep" "$orchidc" compare "$h/json-too-deep.gltf" "$tmp/m.gltf"
 refused "a GLB whose BIN chunk runs past its end" 65 "runs past its end" "$orchidc" compare "$h/bin-chunk-overrun.glb" "$tmp/m.glb"
 python3 - "$tmp/m.gltf" "$tmp/100k.gltf" <<'PY'

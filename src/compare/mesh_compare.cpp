@@ -11,6 +11,9 @@
 namespace orchid {
 namespace {
 
+// How many of B's free vertices near a vertex of A are looked at, at most: only a
+// cluster of more vertices within the tolerance of one another than this meets it.
+constexpr std::size_t kMaxCandidates = 256;
 
 // A triangle rotated to start at its lexicographically smallest corner, so that
 // rotations compare equal and the winding is kept.
@@ -38,34 +41,48 @@ void compare_pair(const NamedMesh& a, const NamedMesh& b, double tolerance, Mesh
     return static_cast<std::uint64_t>(x) * 73856093u ^ static_cast<std::uint64_t>(y) * 19349663u ^
            static_cast<std::uint64_t>(z) * 83492791u;
   };
-  auto cell_of = [&](double v) { return static_cast<std::int64_t>(std::floor(v / cell)); };
+  // Clamped (and NaN sent to cell 0), so that a vertex at 1e300 or NaN from a hostile
+  // glTF is neither an overflowing conversion nor a cell whose neighbour overflows.
+  auto cell_of = [&](double v) {
+    const double c = std::floor(v / cell);
+    constexpr double kFar = 4e18;  // below 2^62, so cell +- 1 fits an int64
+    return c > -kFar && c < kFar ? static_cast<std::int64_t>(c) : c >= kFar ? std::int64_t{4000000000000000000} :
+           c <= -kFar ? std::int64_t{-4000000000000000000} : std::int64_t{0};
+  };
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
   for (std::uint32_t i = 0; i < b.positions.size(); ++i) {
     const Vec3 p = b.positions[i];
     grid[key(cell_of(p.x), cell_of(p.y), cell_of(p.z))].push_back(i);
   }
   std::vector<std::uint32_t> match(a.positions.size(), UINT32_MAX);
-  std::vector<char> taken(b.positions.size(), 0);
   std::size_t unmatched = 0;
   double worst_unmatched = 0;
+  // The nearest-distance search for an unmatched vertex reads all of B: bounded in all.
+  const std::size_t searched = std::max<std::size_t>(1, std::min<std::size_t>(1000, 100000000 / (b.positions.size() + 1)));
   for (std::uint32_t i = 0; i < a.positions.size(); ++i) {
     const Vec3 p = a.positions[i];
     double best = INFINITY;
     std::uint32_t best_j = UINT32_MAX;
+    std::vector<std::uint32_t>* best_cell = nullptr;
+    std::size_t best_k = 0, seen = 0;
     const auto cx = cell_of(p.x), cy = cell_of(p.y), cz = cell_of(p.z);
-    for (auto x = cx - 1; x <= cx + 1; ++x)
-      for (auto y = cy - 1; y <= cy + 1; ++y)
-        for (auto z = cz - 1; z <= cz + 1; ++z) {
+    // B's vertices still free, in the 27 cells round p; a taken vertex leaves its cell,
+    // and the search stops at an exact match or after kMaxCandidates, so that a cloud of
+    // a million coincident vertices (issue 10) is matched in linear time.
+    for (auto x = cx - 1; x <= cx + 1 && best > 0 && seen < kMaxCandidates; ++x)
+      for (auto y = cy - 1; y <= cy + 1 && best > 0 && seen < kMaxCandidates; ++y)
+        for (auto z = cz - 1; z <= cz + 1 && best > 0 && seen < kMaxCandidates; ++z) {
           auto it = grid.find(key(x, y, z));
           if (it == grid.end()) continue;
-          for (std::uint32_t j : it->second) {
-            const double d = length(b.positions[j] - p);
-            if (!taken[j] && d <= tolerance && d < best) best = d, best_j = j;
+          std::vector<std::uint32_t>& cell_list = it->second;
+          for (std::size_t k = 0; k < cell_list.size() && best > 0 && seen < kMaxCandidates; ++k, ++seen) {
+            const double d = length(b.positions[cell_list[k]] - p);
+            if (d <= tolerance && d < best) best = d, best_j = cell_list[k], best_cell = &cell_list, best_k = k;
           }
         }
     if (best_j == UINT32_MAX) {
       // How far off is it? A bounded search keeps a large, very different mesh cheap.
-      if (unmatched++ < 1000) {
+      if (unmatched++ < searched) {
         double nearest = INFINITY;
         for (const Vec3& q : b.positions) nearest = std::min(nearest, length(q - p));
         worst_unmatched = std::max(worst_unmatched, nearest);
@@ -73,7 +90,8 @@ void compare_pair(const NamedMesh& a, const NamedMesh& b, double tolerance, Mesh
       continue;
     }
     match[i] = best_j;
-    taken[best_j] = 1;
+    (*best_cell)[best_k] = best_cell->back();  // taken: out of the grid
+    best_cell->pop_back();
     out.max_deviation = std::max(out.max_deviation, best);
   }
   if (unmatched > 0) {

@@ -2,6 +2,8 @@
 // builds nothing and stops at the first value past a limit.
 #include "export/gltf_json_check.h"
 
+#include <cstdint>
+
 #include <nlohmann/json.hpp>
 
 namespace orchid {
@@ -14,17 +16,21 @@ class Measure : public nlohmann::json_sax<nlohmann::json> {
 
   bool null() override { return scalar(); }
   bool boolean(bool) override { return scalar(); }
-  bool number_integer(number_integer_t) override { return scalar(); }
-  bool number_unsigned(number_unsigned_t) override { return scalar(); }
+  bool number_integer(number_integer_t n) override { return count(n < 0 ? 0 : static_cast<std::uint64_t>(n)) && scalar(); }
+  bool number_unsigned(number_unsigned_t n) override { return count(n) && scalar(); }
   bool number_float(number_float_t, const string_t&) override { return scalar(); }
-  bool string(string_t&) override { return scalar(); }
+  bool string(string_t& s) override {
+    if (in_accessor() && key_ == "type") type_ = s;
+    return scalar();
+  }
   bool binary(binary_t&) override { return scalar(); }
   bool start_object(std::size_t) override { return open(); }
   bool key(string_t& k) override {
-    if (depth_ == 1) in_nodes_ = k == "nodes";
+    if (depth_ == 1) in_nodes_ = k == "nodes", in_accessors_ = k == "accessors";
+    if (depth_ == 3) key_ = k;
     return true;
   }
-  bool end_object() override { return --depth_, true; }
+  bool end_object() override { return end_accessor() && (--depth_, true); }
   bool start_array(std::size_t) override { return open(); }
   bool end_array() override { return --depth_, true; }
   bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
@@ -43,6 +49,26 @@ class Measure : public nlohmann::json_sax<nlohmann::json> {
     refusal = "the glTF's JSON has more than " + std::to_string(limits_.max_values) + " values, the limit";
     return false;
   }
+  bool in_accessor() const { return in_accessors_ && depth_ == 3; }
+  bool count(std::uint64_t n) {
+    if (in_accessor() && key_ == "count") count_ = n;
+    return true;
+  }
+  // An accessor of positions or indices longer than what may be read in all is refused
+  // here, before tinygltf copies the buffers it would be read from.
+  bool end_accessor() {
+    if (!in_accessor()) return true;
+    const std::uint64_t count = count_;
+    const std::string type = type_;
+    count_ = 0, type_.clear(), key_.clear();
+    const std::size_t accessor = accessors_++;
+    const bool positions = type == "VEC3";
+    const std::size_t limit = positions ? limits_.max_vertices : limits_.max_indices;
+    if ((!positions && type != "SCALAR") || count <= limit) return true;
+    refusal = "the glTF has more than " + std::to_string(limit) + (positions ? " vertices" : " indices") +
+              ", the limit (accessor " + std::to_string(accessor) + " alone has " + std::to_string(count) + ")";
+    return false;
+  }
   bool open() {
     if (!element()) return false;
     if (++depth_ > limits_.max_depth) {
@@ -53,8 +79,10 @@ class Measure : public nlohmann::json_sax<nlohmann::json> {
     return value();
   }
   const GltfJsonLimits& limits_;
-  std::size_t values_ = 0, depth_ = 0, nodes_ = 0;
-  bool in_nodes_ = false;
+  std::size_t values_ = 0, depth_ = 0, nodes_ = 0, accessors_ = 0;
+  bool in_nodes_ = false, in_accessors_ = false;
+  std::string key_, type_;  // in the accessor being read: its last key, its type
+  std::uint64_t count_ = 0;
 };
 
 }  // namespace

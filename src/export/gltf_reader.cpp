@@ -261,9 +261,9 @@ std::string glb_refusal(const std::string& bytes) {
 }
 
 // Why the glTF's JSON (a GLB's first chunk) is refused before tinygltf parses it.
-std::string json_refusal(const std::string& bytes, bool binary, std::size_t max_nodes) {
+std::string json_refusal(const std::string& bytes, bool binary, const GltfLimits& gltf) {
   GltfJsonLimits limits;
-  limits.max_nodes = max_nodes;
+  limits.max_nodes = gltf.max_nodes, limits.max_vertices = gltf.max_vertices, limits.max_indices = gltf.max_indices;
   if (!binary) return gltf_json_refusal(bytes.data(), bytes.size(), limits);
   if (bytes.size() < 20) return "";
   std::uint32_t length;
@@ -297,7 +297,7 @@ std::optional<std::vector<NamedMesh>> read_gltf_meshes_from_memory(const std::st
   if (bytes.size() > limits.max_bytes) return refuse(over_limit("bytes", bytes.size(), limits.max_bytes));
   const bool binary = bytes.compare(0, 4, "glTF") == 0;
   if (std::string why = binary ? glb_refusal(bytes) : ""; !why.empty()) return refuse(why);
-  if (std::string why = json_refusal(bytes, binary, limits.max_nodes); !why.empty()) return refuse(why);
+  if (std::string why = json_refusal(bytes, binary, limits); !why.empty()) return refuse(why);
   GltfUriReader files{folders, path, limits.max_bytes - bytes.size(), {}};
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(no_images, nullptr);

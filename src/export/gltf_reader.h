@@ -24,13 +24,14 @@ struct NamedMesh {
 };
 
 // What one glTF may hold. Past a limit the glTF is refused, naming the number and the
-// limit; each is ten times anything orchidc writes (256 parts of 16k vertices).
+// limit; each is over a hundred times the largest sample's glTF (7291 vertices, 14046
+// triangles). The worst case admitted takes about 20 s and 0.5 GB (README, compare).
 struct GltfLimits {
-  std::size_t max_bytes = std::size_t{256} << 20;  // the file and every file it names, together
+  std::size_t max_bytes = std::size_t{64} << 20;   // the file and every file it names, together
   std::size_t max_nodes = std::size_t{1} << 16;    // nodes in the file, and node visits in all scenes
   std::size_t max_primitives = std::size_t{1} << 16;  // triangle primitives read (each instance counts)
-  std::size_t max_vertices = std::size_t{1} << 22;    // positions read, in all
-  std::size_t max_indices = std::size_t{3} << 23;     // indices read, in all (8M triangles)
+  std::size_t max_vertices = std::size_t{1} << 20;    // positions read, in all (1M)
+  std::size_t max_indices = std::size_t{3} << 21;     // indices read, in all (2M triangles)
 };
 
 // The meshes of the default scene (or of every scene's nodes, if there is no default),

@@ -81,8 +81,9 @@ std::optional<ImageComparison> compare_images(const std::string& a, const std::s
     return std::nullopt;
   }
   const std::optional<std::string> bytes_a = image_bytes(a, limits, problems);
+  if (!bytes_a) return std::nullopt;  // refused at once, without reading B
   const std::optional<std::string> bytes_b = image_bytes(b, limits, problems);
-  if (!bytes_a || !bytes_b) return std::nullopt;
+  if (!bytes_b) return std::nullopt;
   const OrchidImageBytes in_a{a.c_str(), bytes_a->data(), bytes_a->size()};
   const OrchidImageBytes in_b{b.c_str(), bytes_b->data(), bytes_b->size()};
   OrchidImageCompare out{};

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 
 namespace orchid {
 namespace {
@@ -78,6 +79,22 @@ TEST(CompareMeshes, SeesAnExtraMeshOfTheSameName) {
   ASSERT_EQ(c.differences.size(), 1u);
   EXPECT_EQ(c.differences[0].what, "only in B");
   EXPECT_FALSE(compare_meshes({square(), square()}, {square()}, 1e-6).equal());
+}
+
+}  // namespace
+}  // namespace orchid
+
+namespace orchid {
+namespace {
+
+// Found by fuzz_gltf (issue 10): a vertex at 1e300, or NaN, in a hostile glTF made the
+// cell of the vertex hash an overflowing conversion (UBSan: outside the range of long).
+TEST(CompareMeshes, TakesVerticesFarAwayOrNotANumber) {
+  const double far = 1e300, nan = std::numeric_limits<double>::quiet_NaN();
+  const NamedMesh odd{"odd", {{far, -far, 0}, {nan, 0, 0}, {-far, far, nan}}, {{0, 1, 2}}};
+  EXPECT_FALSE(compare_meshes({odd}, {odd}, 1e-6).equal());  // NaN is never within a tolerance
+  const NamedMesh far_only{"far", {{far, -far, 0}, {-far, far, 0}, {far, far, far}}, {{0, 1, 2}}};
+  EXPECT_TRUE(compare_meshes({far_only}, {far_only}, 1e-6).equal());
 }
 
 }  // namespace

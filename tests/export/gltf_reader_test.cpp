@@ -12,6 +12,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -196,11 +197,21 @@ TEST(ReadGltf, RefusesAnAccessorLongerThanItsView) {
 }
 
 TEST(ReadGltf, RefusesAHugeAccessorWithoutTryingToReadIt) {
-  // Counts whose byte length wraps round 2^64 to a few bytes.
+  // Counts whose byte length wraps round 2^64 to a few bytes: refused by the limit on
+  // vertices before tinygltf reads the file, and, with no limit, by the bounds check.
+  GltfLimits unlimited;
+  unlimited.max_vertices = unlimited.max_indices = std::numeric_limits<std::size_t>::max();
   for (std::uint64_t count : {1ull << 62, 0x5555555555555556ull}) {
     SCOPED_TRACE(count);
-    expect_refused(one_triangle([count](nlohmann::json& j) { j["accessors"][0]["count"] = count; }), kDoesNotFit);
+    const std::string positions = one_triangle([count](nlohmann::json& j) { j["accessors"][0]["count"] = count; });
+    expect_refused(positions, "the glTF has more than 1048576 vertices, the limit (accessor 0 alone has " +
+                                  std::to_string(count) + ")");
     expect_refused(one_triangle([count](nlohmann::json& j) { j["accessors"][1]["count"] = count; }), "");
+    Problems problems;
+    EXPECT_FALSE(read_gltf_meshes_from_memory(positions, "t.gltf", {}, problems, unlimited));
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems.list()[0].message, "malformed glTF: accessor 0 has " + std::to_string(count) +
+                                              " elements of 12 bytes, more than its buffer view holds");
   }
 }
 
