@@ -75,15 +75,16 @@ std::string imaging_module_path() {
 std::optional<ImageComparison> compare_images(const std::string& a, const std::string& b, double threshold,
                                               const std::string& diff_path, Problems& problems,
                                               const ImageLimits& limits) {
+  // Read and checked before the module is loaded: a refusal never pays OpenImageIO's start-up.
+  const std::optional<std::string> bytes_a = image_bytes(a, limits, problems);
+  if (!bytes_a) return std::nullopt;  // refused at once, without reading B
+  const std::optional<std::string> bytes_b = image_bytes(b, limits, problems);
+  if (!bytes_b) return std::nullopt;
   const Module& m = module();
   if (!m.compare) {
     problems.add({ProblemKind::MissingTool, "", 0, 0, "", m.error});
     return std::nullopt;
   }
-  const std::optional<std::string> bytes_a = image_bytes(a, limits, problems);
-  if (!bytes_a) return std::nullopt;  // refused at once, without reading B
-  const std::optional<std::string> bytes_b = image_bytes(b, limits, problems);
-  if (!bytes_b) return std::nullopt;
   const OrchidImageBytes in_a{a.c_str(), bytes_a->data(), bytes_a->size()};
   const OrchidImageBytes in_b{b.c_str(), bytes_b->data(), bytes_b->size()};
   OrchidImageCompare out{};

@@ -284,11 +284,13 @@ TEST_F(CompareImages, ADifferenceInAMissingFolderCannotBeCreated) {
 // whose message starts with `says`.
 void expect_missing_tool(const std::string& module, const std::string& says) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
+  const Scratch s;  // real images: they are read and checked before the module is loaded
+  const std::string a = s.png("a.png", Image(2, 2, 3, 0)), b = s.png("b.png", Image(2, 2, 3, 9));
   EXPECT_EXIT(
       {
         ::setenv("ORCHID_IMAGING_MODULE", module.c_str(), 1);
         Problems problems;
-        const bool refused = !compare_images("a.png", "b.png", 0.1, "", problems) && problems.list().size() == 1 &&
+        const bool refused = !compare_images(a, b, 0.1, "", problems) && problems.list().size() == 1 &&
                              problems.list()[0].kind == ProblemKind::MissingTool &&
                              problems.list()[0].message.rfind(says, 0) == 0;
         if (!refused && !problems.empty()) std::fprintf(stderr, "%s\n", problems.list()[0].message.c_str());
