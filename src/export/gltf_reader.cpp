@@ -7,6 +7,7 @@
 #include <tiny_gltf.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -199,6 +200,8 @@ bool MeshWalk::read_primitive(const tinygltf::Primitive& prim, const Matrix& wor
   const std::size_t base = out.positions.size(), count = p->size() / 3;
   for (std::size_t i = 0; i < count; ++i) {
     const double x = (*p)[3 * i], y = (*p)[3 * i + 1], z = (*p)[3 * i + 2];
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))  // glTF 2.0 section 3.6.2.1: no NaN, no infinity
+      return fail("malformed glTF: accessor " + std::to_string(pos->second) + " has a position that is not a finite number");
     out.positions.push_back({world[0] * x + world[4] * y + world[8] * z + world[12],
                              world[1] * x + world[5] * y + world[9] * z + world[13],
                              world[2] * x + world[6] * y + world[10] * z + world[14]});

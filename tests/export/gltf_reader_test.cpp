@@ -452,6 +452,20 @@ TEST(ReadGltf, RefusesAGlbWhoseBinChunkRunsPastItsEnd) {
       << problems.list()[0].message;
 }
 
+// tests/data/hostile/vertex-far-and-nan.gltf: fuzz_gltf found compare's vertex hash UB
+// on such positions; glTF 2.0 section 3.6.2.1 allows no NaN or infinity.
+TEST(ReadGltf, RefusesPositionsThatAreNotFinite) {
+  for (const float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+    std::string buffer;
+    append(buffer, std::vector<float>{0, 0, 0, 1, bad, 0, 0, 1, 0});
+    append(buffer, std::vector<std::uint16_t>{0, 1, 2, 0});
+    expect_refused(one_triangle([&](nlohmann::json& j) {
+                     j["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64(buffer);
+                   }),
+                   "malformed glTF: accessor 0 has a position that is not a finite number");
+  }
+}
+
 TEST(ReadGltf, CutsAndEscapesWhatTinygltfSays) {
   Problems problems;
   const std::string uri = "data:application/octet-stream;base64,\x1b[31m" + std::string(100000, '!');

@@ -68,6 +68,10 @@ def hostile():
         "json-too-deep.gltf": triangle()[:-1] + ', "extras": ' + "[" * 100 + "]" * 100 + "}",
         "bin-chunk-overrun.glb": glb(triangle(b=lambda d: d["buffers"][0].pop("uri")), POSITIONS + INDICES,
                                      bin_length=len(POSITIONS + INDICES) + 8),
+        # fuzz_gltf found these: a vertex far away or NaN made compare's vertex hash UB
+        "vertex-far-and-nan.gltf": triangle(b=lambda d: d["buffers"][0].update(
+            uri="data:application/octet-stream;base64," + base64.b64encode(
+                struct.pack("<9f", 3e38, -3e38, 0, float("nan"), 0, 0, 1e30, 1, float("inf")) + INDICES).decode())),
         "png-100000x100000.png": png(100000, 100000),
         "png-16385x1.png": png(16385, 1),
         "png-no-ihdr.png": b"\x89PNG\r\n\x1a\n" + b"\0\0\0\0IEND\xaeB`\x82",
