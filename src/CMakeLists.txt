@@ -16,7 +16,7 @@ function(orchid_stage stage)
 endfunction()
 
 # Problems with a place, source files, the version: what every stage may report with.
-orchid_stage(base SOURCES base/source_file.cpp base/problems.cpp base/utf8.cpp base/quote.cpp)
+orchid_stage(base SOURCES base/source_file.cpp base/problems.cpp base/utf8.cpp base/quote.cpp base/input_file.cpp)
 target_include_directories(orchid_base PUBLIC ${ORCHID_GENERATED}/version)  # version.h
 # What a signal must undo (cli/signals.cpp), and errno texts that name the limit hit.
 target_sources(orchid_base PRIVATE base/cleanup.cpp base/errno_text.cpp)
@@ -124,6 +124,8 @@ orchid_stage(scene SOURCES
 orchid_stage(export SOURCES
   export/gltf_writer.cpp
   export/gltf_reader.cpp
+  export/gltf_uris.cpp
+  export/gltf_json_check.cpp
   export/pov_writer.cpp
   export/analysis_writer.cpp
   export/output_file.cpp
@@ -131,7 +133,7 @@ orchid_stage(export SOURCES
 target_link_libraries(orchid_export PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 
 # Loads orchidc-imaging.so on demand: no OpenImageIO here (see the module below).
-orchid_stage(imaging SOURCES imaging/imaging.cpp DEPENDS base)
+orchid_stage(imaging SOURCES imaging/image_header.cpp imaging/imaging.cpp DEPENDS base)
 target_link_libraries(orchid_imaging PRIVATE ${CMAKE_DL_LIBS})
 
 orchid_stage(render SOURCES
