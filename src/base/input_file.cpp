@@ -12,6 +12,8 @@
 #include <cstring>
 #include <utility>
 
+#include "base/quote.h"
+
 namespace orchid {
 namespace {
 
@@ -83,18 +85,6 @@ int hex_digit(char c) {
   return -1;
 }
 
-// The length of the well-formed UTF-8 sequence at `s[i]` of a character past the C1
-// controls (U+00A0 on), or 0.
-std::size_t utf8_length(const std::string& s, std::size_t i) {
-  const unsigned char b = static_cast<unsigned char>(s[i]);
-  const std::size_t n = b >= 0xF0 && b <= 0xF4 ? 4 : b >= 0xE0 ? 3 : b >= 0xC2 && b < 0xE0 ? 2 : 0;
-  if (n == 0 || i + n > s.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k)
-    if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 0;
-  if (n == 2 && b == 0xC2 && static_cast<unsigned char>(s[i + 1]) < 0xA0) return 0;  // C1 controls
-  return n;
-}
-
 }  // namespace
 
 std::optional<std::string> read_input_file(const std::string& path, std::size_t max_bytes, Problems& problems) {
@@ -161,7 +151,7 @@ InnerPath resolve_inner_name(const std::string& name, const InputFolders& folder
 std::optional<std::string> read_inner_file(const std::string& name, const std::string& what,
                                            const InputFolders& folders, std::size_t max_bytes,
                                            const std::string& input, Problems& problems) {
-  const std::string quoted = what + " " + quote_inner_name(name);
+  const std::string quoted = what + " " + quoted_input(name);
   const InnerPath inner = resolve_inner_name(name, folders);
   if (!inner.refusal.empty()) {
     const char* join = inner.kind == ProblemKind::CannotOpen ? ": " : " ";  // "uri 'a': cannot open: ..."
@@ -188,31 +178,6 @@ std::optional<std::string> percent_decode(const std::string& uri) {
     out += static_cast<char>(hi * 16 + lo);
     i += 2;
   }
-  return out;
-}
-
-std::string quote_inner_name(const std::string& name, std::size_t max_chars) {
-  static const char* hex = "0123456789abcdef";
-  std::string out = "'";
-  std::size_t chars = 0, i = 0;
-  for (; i < name.size() && chars < max_chars; ++chars) {
-    const unsigned char c = static_cast<unsigned char>(name[i]);
-    const std::size_t n = c >= 0x80 ? utf8_length(name, i) : 1;
-    if (c == '\'' || c == '\\') {
-      out += '\\', out += static_cast<char>(c);
-    } else if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (c < 0x20 || c == 0x7f || n == 0) {
-      out += "\\x", out += hex[c >> 4], out += hex[c & 15];
-    } else {
-      out.append(name, i, n);
-    }
-    i += n == 0 ? 1 : n;
-  }
-  out += '\'';
-  if (i < name.size()) out += "...";
   return out;
 }
 

@@ -58,9 +58,4 @@ std::optional<std::string> read_inner_file(const std::string& name, const std::s
 // URI references): "a%20b" -> "a b". nullopt when an escape is not two hex digits.
 std::optional<std::string> percent_decode(const std::string& uri);
 
-// A name found inside an input as a message shows it: between single quotes, control
-// characters and quotes escaped (\n, \x1b, \'), cut after `max_chars` characters with
-// "..." (a 1 MB uri prints a line, not a megabyte).
-std::string quote_inner_name(const std::string& name, std::size_t max_chars = 80);
-
 }  // namespace orchid

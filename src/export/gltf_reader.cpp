@@ -13,6 +13,7 @@
 #include <limits>
 #include <optional>
 
+#include "base/quote.h"
 #include "export/gltf_json_check.h"
 #include "export/gltf_uris.h"
 
@@ -278,7 +279,7 @@ std::string json_refusal(const std::string& bytes, bool binary, const GltfLimits
 std::string tinygltf_says(const std::string& err, const std::string& warn) {
   std::string text = err.empty() ? warn : err;
   while (!text.empty() && text.back() == '\n') text.pop_back();
-  return quote_inner_name(text, 200);
+  return printable(text, 200);
 }
 
 }  // namespace

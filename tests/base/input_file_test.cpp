@@ -124,18 +124,5 @@ TEST(PercentDecode, DecodesEscapesAndRefusesBrokenOnes) {
   EXPECT_EQ(percent_decode("a%zz"), std::nullopt);
 }
 
-TEST(QuoteInnerName, EscapesControlsAndCuts) {
-  EXPECT_EQ(quote_inner_name("a.bin"), "'a.bin'");
-  EXPECT_EQ(quote_inner_name("\x1b[31m\a'\\\n"), "'\\x1b[31m\\x07\\'\\\\\\n'");
-  EXPECT_EQ(quote_inner_name("\xc2\x9b" "2J"), "'\\xc2\\x9b2J'");  // the 8-bit CSI is a control too
-  EXPECT_EQ(quote_inner_name("p\xc3\xa9tale"), "'p\xc3\xa9tale'");
-  EXPECT_EQ(quote_inner_name(std::string(1000000, 'x')), "'" + std::string(80, 'x') + "'...");
-  EXPECT_EQ(quote_inner_name(std::string(100, '\xc3')), "'" + [] {
-              std::string s;
-              for (int i = 0; i < 80; ++i) s += "\\xc3";
-              return s;
-            }() + "'...");
-}
-
 }  // namespace
 }  // namespace orchid
