@@ -273,10 +273,21 @@ TEST_F(CompareImages, APngCutShortIsBadInput) {
   expect_one_problem(problems, ProblemKind::BadInput, b);
 }
 
+// In a child process: run alone in its process, as ctest runs it, this test's exit meets
+// a LeakSanitizer bug (GCC 12's runtime reads a stale dynamic-TLS vector after glibc's
+// _dl_resize_dtv, once OpenImageIO's libraries are loaded, and its tracer dies of
+// SIGSEGV after the test passed). The child ends with _Exit, so no leak check runs there.
 TEST_F(CompareImages, ADifferenceInAMissingFolderCannotBeCreated) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
   const std::string a = s.png("a.png", gradient()), diff = s.file("no-folder/diff.png");
-  EXPECT_FALSE(compare_images(a, a, 0.1, diff, problems).has_value());
-  expect_one_problem(problems, ProblemKind::CannotCreate, diff);
+  EXPECT_EXIT(
+      {
+        const bool refused = !compare_images(a, a, 0.1, diff, problems).has_value() && problems.list().size() == 1 &&
+                             problems.list()[0].kind == ProblemKind::CannotCreate && problems.list()[0].file == diff;
+        if (!refused && !problems.empty()) std::fprintf(stderr, "%s\n", format_problem(problems.list()[0]).c_str());
+        std::_Exit(refused ? 0 : 1);
+      },
+      ::testing::ExitedWithCode(0), "");
 }
 
 // In a fresh process (the module is loaded once per process): compare_images with
