@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "base/quote.h"
 #include "exit_codes.h"
 
 namespace orchid::cli {
@@ -16,9 +17,10 @@ int refuse_outputs_over_inputs(const char* command, const std::vector<std::strin
     for (const std::string& in : inputs) {
       struct stat i {};
       if (::stat(in.c_str(), &i) != 0 || i.st_dev != o.st_dev || i.st_ino != o.st_ino) continue;
-      std::fprintf(stderr, "orchidc %s: error: the output '%s' is the input '%s' (the same file); writing it would "
+      std::fprintf(stderr, "orchidc %s: error: the output %s is the input %s (the same file); writing it would "
                            "destroy the input, so nothing was written: name another output\n",
-                   command, out.c_str(), in.c_str());
+                   command, quoted_input(out, '\'', kQuotedPathChars).c_str(),
+                   quoted_input(in, '\'', kQuotedPathChars).c_str());
       return kUsage;
     }
   }
