@@ -13,7 +13,7 @@ place fails this test.
 
 Fields covered: name (characters, not bytes; empty; control characters), component id
 (length, characters), arrange's sepal and petal ids (room for -right and -mirror),
-layer 0..15 (and whole numbers), ripple count 0..64 and height >= 0, detail > 0, fold
+layer 0..15 (and whole numbers), ripple count 0..64 and height >= 0, labellum depth 0..1, detail > 0, fold
 and crease angle, rotate yaw and pitch -360..360, arrange sepals and petals 0..180,
 fold arc and rigidity 0..1, law, a fold's angle or drag, modifier across (0, 1)
 exclusive, across curve x -1..1, along t 0..1, modifier point counts and forms, stroke
@@ -125,6 +125,9 @@ for v, ok in [(0, True), (64, True), (65, False), (-1, False), (2.5, False)]:
     case("ripple count", repr(v), ok, component("lip", "ripple", {"height": 1, "count": v}))
 for v, ok in [(0, True), (-0.01, False)]:
     case("ripple height", repr(v), ok, component("lip", "ripple", {"height": v, "count": 4}))
+# a profile labellum's depth 0..1
+for v, ok in [(0, True), (1, True), (0.5, True), (-0.01, False), (1.01, False), ("deep", False)]:
+    case("labellum depth", repr(v), ok, component("lip", "depth", v))
 # detail > 0
 for v, ok in [(0.5, True), (0, False), (-1, False)]:
     case("detail", repr(v), ok, component("mitten", "detail", v))

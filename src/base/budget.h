@@ -30,8 +30,9 @@ inline constexpr double kPartSurfacePoints = 4'000'000;      // interior lattice
 // A default detail puts at most this many points on an outline: the default, the
 // perimeter / 96 or the root of the area / 12, is finer for a sliver of no area.
 inline constexpr double kDefaultOutlinePoints = 1024;
-// A three-stroke or profile part's surface is a fixed grid (surface/petal.h,
-// surface/labellum.h: resolution 30), about this many triangles whatever its strokes.
+// A three-stroke part's surface is a fixed grid (surface/petal.h: resolution 30), about
+// this many triangles whatever its strokes. A profile labellum's grid follows its
+// ripple count (surface/labellum.h, labellum_triangles: 1770 to 130560 triangles).
 inline constexpr double kFixedSurfaceTriangles = 2000;
 
 // --- one whole command (the document, every --ops file, every file they name) ---

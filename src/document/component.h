@@ -45,6 +45,7 @@ struct Component {
   Stroke profile;            // Profile
   double ripple_height = 0;  // the lip's ripple, document units
   int ripple_count = 0;
+  double depth = 1;          // 1: a pouch as deep as it is tall, 0: a flat lip (DESIGN.md section 3)
   std::optional<double> detail;  // outline and interior spacing, document units
   std::size_t detail_offset = 0;
   int layer = 0;

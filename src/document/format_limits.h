@@ -22,6 +22,8 @@ inline constexpr std::size_t kMaxArrangePetalChars = kMaxIdChars - kMirrorSuffix
 inline constexpr int kMaxLayer = 15;
 // A profile labellum's ripple: 0 to this many waves.
 inline constexpr int kMaxRippleCount = 64;
+// A profile labellum's depth: 0 (a flat lip) to 1 (a pouch as deep as it is tall).
+inline constexpr double kMinLabellumDepth = 0, kMaxLabellumDepth = 1;
 // Fold and crease angles, rotate's yaw and pitch: at most this many degrees either way.
 inline constexpr double kMaxTurnDegrees = 360;
 // arrange's "sepals" and "petals": 0 to this many degrees from the dorsal sepal.

@@ -153,6 +153,16 @@ void read_ripple(FieldReader& r, const JsonValue& ripple, Component& c) {
   rk.finish();
 }
 
+// How deep a profile labellum is (DESIGN.md section 3): 1 a pouch, 0 a flat lip.
+void read_depth(FieldReader& r, const JsonValue& depth, Component& c) {
+  if (auto x = r.number(depth, "\"depth\"")) {
+    if (*x >= format::kMinLabellumDepth && *x <= format::kMaxLabellumDepth)
+      c.depth = *x;
+    else
+      r.error(depth.offset, "a labellum's \"depth\" is a number from 0 (a flat lip) to 1 (a pouch as deep as it is tall)");
+  }
+}
+
 // A labellum from its profile (orchid paper 3.4), with an optional rippled lip. The
 // profile's value, or nullptr when the component has none.
 const JsonValue* read_profile(FieldReader& r, ObjectKeys& keys, bool kind_ok, Component& c) {
@@ -173,6 +183,12 @@ const JsonValue* read_profile(FieldReader& r, ObjectKeys& keys, bool kind_ok, Co
       r.error(ripple->offset, "a \"ripple\" goes with a labellum's \"profile\"");
     else
       read_ripple(r, *ripple, c);
+  }
+  if (const JsonValue* depth = keys.take("depth")) {
+    if (!profile)
+      r.error(depth->offset, "a \"depth\" goes with a labellum's \"profile\"");
+    else
+      read_depth(r, *depth, c);
   }
   return profile;
 }
@@ -243,7 +259,7 @@ std::optional<Component> read_component(FieldReader& r, const JsonValue& v, std:
   if (!r.expect(v, JsonValue::Type::Object, "a component")) return std::nullopt;
   ObjectKeys keys(r, v, "a component",
                   {"id", "kind", "outline", "detail", "layer", "snap", "material", "axis", "left", "right", "modifiers",
-                   "profile", "ripple"});
+                   "profile", "ripple", "depth"});
   const std::size_t before = r.problem_count();
   Component c;
   c.offset = v.offset;

@@ -41,6 +41,8 @@ std::vector<std::pair<std::string, std::string>> placeholders() {
       {"MAX_ARRANGE_PETAL_CHARS", number(kMaxArrangePetalChars)},
       {"MAX_LAYER", number(kMaxLayer)},
       {"MAX_RIPPLE_COUNT", number(kMaxRippleCount)},
+      {"MIN_LABELLUM_DEPTH", number(kMinLabellumDepth)},
+      {"MAX_LABELLUM_DEPTH", number(kMaxLabellumDepth)},
       {"MIN_TURN_DEGREES", number(-kMaxTurnDegrees)},
       {"MAX_TURN_DEGREES", number(kMaxTurnDegrees)},
       {"MAX_ARRANGE_DEGREES", number(kMaxArrangeDegrees)},

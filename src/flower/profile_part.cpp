@@ -25,7 +25,7 @@ std::optional<Part> build_profile_part(const Document& doc, const Component& c, 
     return std::nullopt;
   }
   Part part = new_part(c, SurfaceKind::Profile);
-  part.mesh = build_labellum(c.profile.points, c.ripple_height, c.ripple_count);
+  part.mesh = build_labellum(c.profile.points, c.ripple_height, c.ripple_count, c.depth);
   for (Vec3& p : part.mesh.positions) p.z += plane_z;
   // The profile closed across its top bounds the labellum seen from the front: its
   // point nearest the head goes onto the head (nothing moves when the head is inside).

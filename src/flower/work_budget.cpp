@@ -7,12 +7,14 @@
 #include "cutout/lattice.h"
 #include "flower/part_limits.h"
 #include "geometry/polyline.h"
+#include "surface/labellum.h"
 
 namespace orchid {
 
 WorkEstimate estimate_work(const Component& c) {
-  if (c.surface == SurfaceKind::ThreeStroke || c.surface == SurfaceKind::Profile)
-    return {0, budget::kFixedSurfaceTriangles};
+  if (c.surface == SurfaceKind::ThreeStroke) return {0, budget::kFixedSurfaceTriangles};
+  // The labellum's grid follows its ripple (surface/labellum.h): its exact triangle count.
+  if (c.surface == SurfaceKind::Profile) return {0, static_cast<double>(labellum_triangles(c.ripple_count))};
   const std::vector<Vec2>& ring = c.outline.points;
   const double spacing = outline_spacing(c);
   if (ring.size() < 3 || !(spacing > 0) || !std::isfinite(spacing)) return {};  // refused when built

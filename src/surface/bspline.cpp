@@ -114,4 +114,25 @@ BSplineSurface BSplineSurface::clamped() const {
   return BSplineSurface(rows, columns, std::move(p));
 }
 
+BSplineSurface BSplineSurface::natural() const {
+  const std::size_t rows = rows_ + 2, columns = columns_ + 2;
+  // Index i of the extended net along a side of n points, as the point and the one it
+  // is reflected through (the same point inside the net).
+  auto source = [](std::size_t i, std::size_t n) -> std::pair<std::size_t, std::size_t> {
+    if (i == 0) return {0, 1};
+    if (i == n + 1) return {n - 1, n - 2};
+    return {i - 1, i - 1};
+  };
+  std::vector<Vec3> p(rows * columns);
+  for (std::size_t r = 0; r < rows; ++r)
+    for (std::size_t c = 0; c < columns; ++c) {
+      const auto [r0, r1] = source(r, rows_);
+      const auto [c0, c1] = source(c, columns_);
+      // Reflected across each side it lies beyond: 2 P0 - P1 in rows, then in columns.
+      const Vec3 row_edge = at(r0, c0) * 2.0 - at(r1, c0), row_next = at(r0, c1) * 2.0 - at(r1, c1);
+      p[r * columns + c] = c0 == c1 ? row_edge : row_edge * 2.0 - row_next;
+    }
+  return BSplineSurface(rows, columns, std::move(p));
+}
+
 }  // namespace orchid

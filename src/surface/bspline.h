@@ -48,6 +48,12 @@ class BSplineSurface {
   // uniform B-spline interpolates the net's corners and runs along its boundary curves'
   // end points.
   BSplineSurface clamped() const;
+  // The same surface's net with one row and column added beyond each boundary, the
+  // boundary's reflection (2 P0 - P1): the uniform B-spline then interpolates the net's
+  // corners and boundary curves' end points as clamped() does, but leaves them at the
+  // net's own speed (P1 - P0) with no bending, where clamped() stops with zero
+  // derivatives, crowding its last parameter steps into almost no distance.
+  BSplineSurface natural() const;
 
  private:
   // The patch and local parameter of a global parameter over `count` control points.

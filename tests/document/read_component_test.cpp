@@ -71,6 +71,24 @@ TEST(ReadComponent, RefusesARippleWithoutAProfileAndACountThatIsNotWhole) {
       std::string::npos);
 }
 
+TEST(ReadComponent, ReadsAProfileLabellumsDepthFromZeroToOne) {
+  JsonText t(R"({"id": "lip", "kind": "labellum", "depth": 0.25, "profile": [[-8, -3], [0, -20], [8, -3]]})");
+  const auto c = read(t);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->depth, 0.25);
+  JsonText pouch(R"({"id": "lip", "kind": "labellum", "profile": [[-8, -3], [0, -20], [8, -3]]})");
+  EXPECT_EQ(read(pouch)->depth, 1);  // the paper's pouch by default
+  for (const char* bad : {"-0.01", "1.5"})
+    EXPECT_NE(only_problem(std::string(R"({"id": "l", "kind": "labellum", "profile": [[-8, -3], [0, -20], [8, -3]], "depth": )") +
+                           bad + "}")
+                  .find("a labellum's \"depth\" is a number from 0 (a flat lip) to 1"),
+              std::string::npos)
+        << bad;
+  EXPECT_NE(only_problem(R"({"id": "c", "kind": "cutout", "outline": [[0, 0], [1, 0], [0, 1]], "depth": 0})")
+                .find("a \"depth\" goes with a labellum's \"profile\""),
+            std::string::npos);
+}
+
 TEST(ReadComponent, ReadsAThreeStrokeSepalWithItsModifiers) {
   JsonText t(R"({"id": "s", "kind": "sepal",
     "axis": [[0, 4], [0, 40]], "left": [[0, 4], [-9, 20], [0, 40]], "right": [[0, 4], [9, 20], [0, 40]],

@@ -39,6 +39,16 @@ TEST(WorkBudget, EstimatesACutoutFromItsOutlineAndLattice) {
   EXPECT_NEAR(w.triangles, 40 + 2 * 100 / (std::sqrt(3.0) / 2), 1e-9);
 }
 
+TEST(WorkBudget, EstimatesAProfileLabellumByItsRippleAsItIsBuilt) {
+  Problems problems;
+  auto doc = test::read(R"({"format": "orchid/1", "components": [{"id": "lip", "kind": "labellum",
+    "ripple": {"height": 1, "count": 40}, "profile": [[-8, -3], [0, -20], [8, -3]]}]})",
+                        problems);
+  ASSERT_TRUE(doc);
+  // 320 columns (8 a wave) and 80 rows (2 a wave): 320 * (2 * 80 - 1), not the old fixed 2000.
+  EXPECT_DOUBLE_EQ(estimate_work(doc->components[0]).triangles, 320.0 * 159);
+}
+
 TEST(WorkBudget, RefusesTooManyOutlinePointsOverTheWholeDocument) {
   // Eight strips of about 8000 points each, 64000 together.
   const Problem p = only(squares(8, 1999, 0.5, 0, 1));
