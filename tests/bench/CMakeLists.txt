@@ -5,6 +5,7 @@ add_executable(orchid_bench
   pov_bench.cpp
   fold_bench.cpp
   surface_bench.cpp
+  labellum_bench.cpp
   flower_bench.cpp
   json_tree_bench.cpp
 )
