@@ -98,6 +98,22 @@ differs "the operations file's poses move the parts" "$tmp/posed.glb" "$tmp/unpo
 expect_exit "an operations file folding a part the document copied is bad data" 65 "$orchidc" check "$phal" --ops "$root/tests/data/bad/fold-copied.ops.json"
 grep -q "fold-copied.ops.json:2:[0-9]*: error: component 'petal': 'petal' was copied by an earlier mirror or arrange" "$tmp/err" \
   && ok "the fold of a copied part is placed in the operations file" || bad "ops error: $(cat "$tmp/err")"
+# The default axis (Fig. 10) folds the side toward the point farthest from the head; the
+# other side stays, and a fold picked there is refused at its "at".
+oval=$root/samples/cutouts/oval.json
+expect_exit "a default fold of the oval builds" 0 "$orchidc" analyze "$oval" --ops "$root/tests/data/default/oval-fold.ops.json" -o "$tmp/oval-fold.json"
+python3 - "$tmp/oval-fold.json" "$oval" <<'PY' && ok "the default area is the oval's half toward its far end" || bad "default area: $(cat "$tmp/oval-fold.json")"
+import json, sys
+part = json.load(open(sys.argv[1]))["components"][0]
+ring = json.load(open(sys.argv[2]))["components"][0]["outline"]
+whole = 0.5 * sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(ring, ring[1:] + ring[:1]))
+(area,) = part["foldable_areas"]
+assert part["fold_axes"][0]["kind"] == "default" and 0.45 * whole < area["area"] < 0.55 * whole, area
+assert part["folds"][0]["area"] == 0
+PY
+expect_exit "a default fold picked on the side that stays is bad data" 65 "$orchidc" check "$oval" --ops "$root/tests/data/default/oval-stays.ops.json"
+grep -q "oval-stays.ops.json:2:[0-9]*: error: component 'oval': \"at\" (-5, 0) is on the side of the default fold axis that stays" "$tmp/err" \
+  && ok "the default fold on the staying side is placed at its \"at\"" || bad "default error: $(cat "$tmp/err")"
 
 expect_exit "schema succeeds" 0 "$orchidc" schema
 python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); assert "orchid/1" in json.dumps(s)' "$tmp/out" && ok "schema is JSON about orchid/1" || bad "schema is not JSON"

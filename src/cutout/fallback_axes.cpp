@@ -116,11 +116,18 @@ void add_pre_pruning_junction_axes(const TeddyTriangulation& teddy, AxisList& ax
   }
 }
 
-FoldAxis default_axis(const std::vector<Vec2>& ring, Vec2 head) {
+Vec2 farthest_point(const std::vector<Vec2>& ring, Vec2 head) {
   Vec2 far = ring[0];
   for (Vec2 p : ring)
     if (distance(p, head) > distance(far, head)) far = p;
-  const Vec2 q = nearest_point_on_ring(ring, head);
+  return far;
+}
+
+FoldAxis default_axis(const std::vector<Vec2>& ring, Vec2 head) {
+  const Vec2 far = farthest_point(ring, head);
+  // A part drawn round the head is pinned there: folded in two across the pin, as a
+  // sheet held at a point is, not about some edge point near it.
+  const Vec2 q = point_in_ring(ring, head) ? head : nearest_point_on_ring(ring, head);
   Vec2 dir = far - head;
   if (length(dir) == 0) dir = {0, 1};
   dir = dir * (1 / length(dir));

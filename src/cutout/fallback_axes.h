@@ -27,8 +27,15 @@ void add_pre_pruning_junction_axes(const TeddyTriangulation& teddy, AxisList& ax
 // The second complication, and Fig. 10: no axis at all. Reading: "the line orthogonal
 // to the vector that extends from the origin to the point on the surface that is
 // furthest from the origin", the origin being the flower head `head`; it is drawn
-// through the outline's point nearest the head, where the part is anchored, as far as
+// through the outline's point nearest the head, where the part is anchored (through the
+// head itself when the head is inside the part, which is then pinned there), as far as
 // the part reaches across either side of it.
+// Its area is the side toward the ring's point farthest from the head (farthest_point),
+// foldable_areas.h's default_area.
 FoldAxis default_axis(const std::vector<Vec2>& ring, Vec2 head);
+
+// The ring vertex farthest from `head` (the first of equals): "the point on the surface
+// that is furthest from the origin".
+Vec2 farthest_point(const std::vector<Vec2>& ring, Vec2 head);
 
 }  // namespace orchid

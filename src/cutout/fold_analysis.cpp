@@ -22,7 +22,7 @@ FoldAnalysis analyze_folds(const std::vector<Vec2>& ring, Vec2 head) {
 
   if (axes.empty()) {
     out.axes = {default_axis(ring, head)};
-    out.areas = {whole_part(out.mesh)};
+    out.areas = {default_area(out.mesh, out.axes[0], farthest_point(ring, head))};
   } else {
     out.axes = axes.axes();
     out.areas = foldable_areas(ring, out.axes);

@@ -27,7 +27,7 @@ namespace orchid {
 // The Teddy triangulation (mesh, classes, pruned, reclassified), with its axes and areas.
 struct FoldAnalysis : TeddyTriangulation {
   std::vector<FoldAxis> axes;
-  std::vector<FoldableArea> areas;  // two per axis (one for Default: the whole part)
+  std::vector<FoldableArea> areas;  // two per axis (one for Default: its side away from the head)
 };
 
 // The polygon of an area: its stretch of the ring closed by its axis (or a crease's).
@@ -36,8 +36,8 @@ std::vector<Vec2> area_perimeter(const FoldAnalysis& analysis, const FoldableAre
 // `ring` is a prepared outline (counter-clockwise, simple); `head` the flower head, for
 // the default axis of Fig. 10. The axes are, in this order: section 6.2's along the
 // chains, then the necks; when there are none, section 6.3's from the junctions before
-// pruning; when there are still none, the default axis alone, with the whole part as
-// its one area.
+// pruning; when there are still none, the default axis alone, with the side of it toward
+// the point farthest from the head as its one area (default_area).
 FoldAnalysis analyze_folds(const std::vector<Vec2>& ring, Vec2 head);
 
 // The index of the smallest foldable area of the analysis whose perimeter contains p

@@ -2,6 +2,9 @@
 #include "cutout/foldable_areas.h"
 
 #include <algorithm>
+#include <cmath>
+#include <tuple>
+#include <utility>
 
 #include "geometry/polyline.h"
 #include "geometry/ring_index.h"
@@ -33,6 +36,48 @@ void link_parents(std::vector<FoldableArea>& areas, std::size_t n) {
       }
     }
   }
+}
+
+// The ring clipped to the points p of positive height(p) (Sutherland-Hodgman against one
+// half-plane): where the line crosses the outline more than twice, the pieces come out
+// joined by stretches of the line itself, which enclose nothing, so the shoelace area and
+// an even-odd test off the line are the pieces'.
+template <class Height>
+std::vector<Vec2> clipped(const std::vector<Vec2>& ring, Height height) {
+  std::vector<Vec2> out;
+  auto put = [&](Vec2 p) {
+    if (out.empty() || !(out.back() == p)) out.push_back(p);
+  };
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Vec2 p = ring[i], q = ring[(i + 1) % ring.size()];
+    const double hp = height(p), hq = height(q);
+    if (hp > 0) put(p);
+    if ((hp > 0) != (hq > 0)) put(p + (q - p) * (hp / (hp - hq)));  // a vertex on the line is its own crossing
+  }
+  if (out.size() > 1 && out.front() == out.back()) out.pop_back();
+  return out;
+}
+
+// The shortest stretch of a ring holding every vertex flagged in `beyond` (some are, some
+// are not): from just after the longest run of unflagged vertices round to just before it.
+std::pair<std::uint32_t, std::uint32_t> stretch_holding(const std::vector<char>& beyond) {
+  const std::size_t n = beyond.size();
+  std::size_t start = 0;
+  while (!beyond[start]) ++start;
+  std::size_t best_begin = 0, best_length = 0;
+  for (std::size_t k = 0; k < n;) {
+    const std::size_t i = (start + k) % n;
+    if (beyond[i]) {
+      ++k;
+      continue;
+    }
+    std::size_t length = 0;
+    while (k + length < n && !beyond[(start + k + length) % n]) ++length;
+    if (length > best_length) best_begin = i, best_length = length;
+    k += length;
+  }
+  return {static_cast<std::uint32_t>((best_begin + best_length) % n),
+          static_cast<std::uint32_t>((best_begin + n - 1) % n)};
 }
 
 }  // namespace
@@ -75,6 +120,40 @@ FoldableArea whole_part(const FlatMesh& mesh) {
   return whole;
 }
 
+FoldableArea default_area(const FlatMesh& mesh, const FoldAxis& axis, Vec2 toward) {
+  const std::vector<Vec2>& ring = mesh.vertices;
+  const Vec2 along = axis.to - axis.from;
+  // Heights are cross products with the axis, its length times the distance from its
+  // line; within a thousand millionth of the axis's length is on the line.
+  const double on_line = 1e-9 * dot(along, along);
+  const double t = cross(along, toward - axis.from);
+  if (!(std::fabs(t) > on_line)) return whole_part(mesh);
+  const int side = t > 0 ? 1 : -1;
+  // Within on_line of the line is on it (a ring vertex there stays, and is its own crossing).
+  auto height = [&](Vec2 p) {
+    const double h = side * cross(along, p - axis.from);
+    return std::fabs(h) <= on_line ? 0.0 : h;
+  };
+  std::vector<char> beyond(ring.size());
+  bool short_of_it = false;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    beyond[i] = height(ring[i]) > 0;
+    short_of_it = short_of_it || height(ring[i]) < 0;
+  }
+  // A part reaching across the line nowhere (its anchor on the line, the rest beyond it)
+  // turns as a whole.
+  if (!short_of_it) return whole_part(mesh);
+  FoldableArea area;
+  area.axis = 0;
+  area.side = side;
+  area.polygon = clipped(ring, height);
+  area.area = signed_area(area.polygon);
+  std::tie(area.ring_begin, area.ring_end) = stretch_holding(beyond);
+  for (const Triangle& tri : mesh.triangles)  // those the fold moves, wholly or in part
+    if (beyond[tri[0]] || beyond[tri[1]] || beyond[tri[2]]) ++area.triangles;
+  return area;
+}
+
 bool area_holds_ring_vertex(const FoldableArea& area, std::uint32_t i, std::size_t n) {
   return area.whole || in_ring_interval(i, area.ring_begin, area.ring_end, n);
 }
@@ -106,10 +185,12 @@ std::optional<std::size_t> pick_area(const FlatMesh& m, const std::vector<Foldab
   std::optional<std::size_t> best;
   for (std::size_t i = 0; i < areas.size(); ++i) {
     const FoldableArea& a = areas[i];
-    if (!a.polygon.empty()) continue;  // a crease's pieces are lifted by their crease, not picked
-    const bool holds = area_holds_ring_vertex(a, tri[0], m.vertices.size()) &&
-                       area_holds_ring_vertex(a, tri[1], m.vertices.size()) &&
-                       area_holds_ring_vertex(a, tri[2], m.vertices.size());
+    if (!a.polygon.empty() && a.side == 0) continue;  // a crease's pieces are lifted by their crease, not picked
+    // The default axis's side is no stretch of the ring's triangles: the line crosses them.
+    const bool holds = a.side != 0 ? point_in_ring(a.polygon, p)
+                                   : area_holds_ring_vertex(a, tri[0], m.vertices.size()) &&
+                                         area_holds_ring_vertex(a, tri[1], m.vertices.size()) &&
+                                         area_holds_ring_vertex(a, tri[2], m.vertices.size());
     if (holds && a.area > 0 && (!best || a.area < areas[*best].area)) best = i;
   }
   return best;

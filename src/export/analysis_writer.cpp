@@ -177,7 +177,9 @@ std::string write_analysis_svg(const Flower& flower) {
       const std::vector<Vec2> perimeter = area_perimeter(a, area);
       s.text("<polygon points=\"");
       for (std::size_t k = 0; k < perimeter.size(); ++k) s.text(k ? " " : "").xy(perimeter[k]);
-      s.text("\" fill=\"none\" stroke=\"#1d7a3a\" stroke-opacity=\"0.7\" stroke-dasharray=\"").num(line * 4).text(" ")
+      // The default axis's side is shaded too: it is what folds, and the rest stays.
+      s.text(area.side != 0 ? "\" fill=\"#1d7a3a\" fill-opacity=\"0.25\"" : "\" fill=\"none\"")
+          .text(" stroke=\"#1d7a3a\" stroke-opacity=\"0.7\" stroke-dasharray=\"").num(line * 4).text(" ")
           .num(line * 3).text("\" stroke-width=\"").num(line).text("\"/>\n");
     }
     // The outline.

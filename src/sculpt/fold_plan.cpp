@@ -25,6 +25,17 @@ std::optional<int> picked_area(const Operation& op, const FoldOp& fold, const Pa
     return std::nullopt;
   }
   const std::optional<std::size_t> area = pick_area(part.analysis, fold.at);
+  if (!area && part.analysis.areas.size() == 1 && part.analysis.areas[0].side != 0) {
+    // DESIGN.md section 3: the default axis folds the side away from the head; the other stays.
+    const FoldAxis& axis = part.analysis.axes[0];
+    char what[256];
+    std::snprintf(what, sizeof what,
+                  "\"at\" (%.6g, %.6g) is on the side of the default fold axis that stays (the side toward the "
+                  "point farthest from the head folds): pick a point on the other side of the axis from (%.6g, %.6g) to (%.6g, %.6g)",
+                  fold.at.x, fold.at.y, axis.from.x, axis.from.y, axis.to.x, axis.to.y);
+    op.problem(problems, fold.at_offset, what);
+    return std::nullopt;
+  }
   if (!area) {
     op.problem(problems, fold.at_offset, "no foldable area holds \"at\" (it is on an axis)");
     return std::nullopt;

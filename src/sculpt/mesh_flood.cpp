@@ -8,6 +8,13 @@ namespace orchid {
 std::vector<char> vertices_in(const FlatMesh& flat, const VertexNeighbours& next, const FoldableArea& area, Vec2 from, Vec2 to) {
   std::vector<char> in(flat.vertices.size(), area.whole ? 1 : 0);
   if (area.whole) return in;
+  if (area.side != 0) {
+    // The default axis spans the part: its side is every vertex beyond the line, in
+    // however many pieces the line cuts the part; those on the line stay.
+    const double on_line = 1e-9 * dot(to - from, to - from);  // as default_area counts it
+    for (std::size_t i = 0; i < in.size(); ++i) in[i] = area.side * cross(to - from, flat.vertices[i] - from) > on_line;
+    return in;
+  }
   auto crosses_axis = [&](Vec2 p, Vec2 q) {
     const double d1 = cross(to - from, p - from), d2 = cross(to - from, q - from);
     const double d3 = cross(q - p, from - p), d4 = cross(q - p, to - p);

@@ -17,7 +17,8 @@ namespace orchid {
 // stretch counts in) `area` holds: flooded from the ring vertices of its stretch of the
 // ring through the edges `next` lists (geometry/mesh_adjacency.h's vertex_neighbours), never across the axis (the segment `from` ->
 // `to`), so it costs O(the area's vertices). Vertices on the axis itself stay put however
-// they are counted. One flag per vertex of `flat`; all of them for a whole area.
+// they are counted. One flag per vertex of `flat`; all of them for a whole area; for the
+// default axis's side (FoldableArea::side), those strictly on that side of the axis line.
 std::vector<char> vertices_in(const FlatMesh& flat, const VertexNeighbours& next, const FoldableArea& area, Vec2 from, Vec2 to);
 
 }  // namespace orchid

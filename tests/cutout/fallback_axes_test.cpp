@@ -99,5 +99,16 @@ TEST(DefaultAxis, ReachesAcrossThePartThroughThePointNearestTheHead) {
   EXPECT_NEAR(std::fabs(axis.to.y - axis.from.y), 6, 1e-9);  // from y = 0 to y = 6
 }
 
+TEST(DefaultAxis, RunsThroughAHeadInsideThePart) {
+  // A regular hexagon round its head: not about the nearest edge's midpoint, which would
+  // cut off a corner, but across the head, so the half toward the farthest corner folds.
+  const std::vector<Vec2> hexagon{{15, 0}, {7.5, 13}, {-7.5, 13}, {-15, 0}, {-7.5, -13}, {7.5, -13}};
+  const FoldAxis axis = default_axis(hexagon, {0, 0});
+  EXPECT_NEAR(cross(axis.to - axis.from, Vec2{0, 0} - axis.from), 0, 1e-9);  // through the head
+  const Vec2 far = farthest_point(hexagon, {0, 0});
+  EXPECT_EQ(far, (Vec2{7.5, 13}));  // 15.008 away; (15, 0) is 15
+  EXPECT_NEAR(dot(axis.to - axis.from, far), 0, 1e-9);  // orthogonal to the way to it
+}
+
 }  // namespace
 }  // namespace orchid

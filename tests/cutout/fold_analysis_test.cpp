@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "cutout_shapes.h"
+#include "geometry/polyline.h"
 #include "shapes.h"
 
 namespace orchid {
@@ -66,6 +69,24 @@ TEST(PickArea, OfAnAnalysisIsEmptyWhereNoAreaHoldsThePoint) {
 TEST(AreaPerimeter, OfAnAnalysisIsOverItsRing) {
   const FoldAnalysis a = test::analyze(test::trefoil(), 1.0);
   for (const FoldableArea& area : a.areas) EXPECT_EQ(area_perimeter(a, area), area_perimeter(a.mesh.vertices, area));
+}
+
+TEST(AnalyzeFolds, GivesAnOvalWithTheHeadInsideTheSideTowardItsFarthestPoint) {
+  // samples/cutouts/oval.json's shape, its head at the centre: the default axis runs
+  // across it near x = 0, and only the half toward (18, 0) is its area.
+  std::vector<Vec2> oval;
+  for (int i = 0; i < 72; ++i) oval.push_back({18 * std::cos(i * M_PI / 36), 8 * std::sin(i * M_PI / 36)});
+  const FoldAnalysis a = test::analyze(oval, 1.0, {0, 0});
+  ASSERT_EQ(a.axes.size(), 1u);
+  ASSERT_EQ(a.axes[0].kind, FoldAxis::Kind::Default);
+  ASSERT_EQ(a.areas.size(), 1u);
+  const FoldableArea& side = a.areas[0];
+  EXPECT_FALSE(side.whole);
+  EXPECT_NE(side.side, 0);
+  EXPECT_NEAR(side.area, 0.5 * signed_area(a.mesh.vertices), 0.05 * signed_area(a.mesh.vertices));
+  EXPECT_LT(side.triangles, a.mesh.triangles.size());
+  EXPECT_TRUE(pick_area(a, {10, 0}).has_value());
+  EXPECT_FALSE(pick_area(a, {-10, 0}).has_value());
 }
 
 }  // namespace

@@ -4,11 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "cgal/triangulate.h"
 #include "cutout_shapes.h"
 #include "geometry/polyline.h"
+#include "geometry/ring_index.h"
 #include "shapes.h"
 
 namespace orchid {
@@ -135,6 +137,82 @@ TEST(PickArea, PassesOverCreasesPiecesAndAreasOfNoArea) {
   areas.push_back(smaller);
   EXPECT_EQ(pick_area(mesh, areas, p), std::optional<std::size_t>{4});
   EXPECT_EQ(pick_area(mesh, areas, {0.2, 0.8}), std::optional<std::size_t>{1});  // the other side
+}
+
+// The default axis of Fig. 10 as default_axis draws it: `from` and `to` where the line
+// leaves the part's extent either side.
+FoldAxis default_line(Vec2 from, Vec2 to) {
+  FoldAxis axis;
+  axis.kind = FoldAxis::Kind::Default;
+  axis.from = from, axis.to = to;
+  return axis;
+}
+
+TEST(DefaultArea, IsTheSideOfTheLineTowardThePointGiven) {
+  // An octagon of radius 1 cut by the line x = 0.2, folded toward +x.
+  const FlatMesh mesh = triangulate_ring(test::circle(8, 1));
+  const FoldableArea side = default_area(mesh, default_line({0.2, -1}, {0.2, 1}), {1, 0});
+  EXPECT_FALSE(side.whole);
+  EXPECT_EQ(side.side, -1);  // right of the line upward
+  EXPECT_NEAR(signed_area(area_perimeter(mesh.vertices, side)), side.area, 1e-12);
+  EXPECT_GT(side.area, 0.2 * signed_area(mesh.vertices));
+  EXPECT_LT(side.area, 0.4 * signed_area(mesh.vertices));
+  for (Vec2 p : side.polygon) EXPECT_GE(p.x, 0.2 - 1e-12);
+  // Vertices 7, 0, 1 lie beyond the line.
+  EXPECT_EQ(side.ring_begin, 7u);
+  EXPECT_EQ(side.ring_end, 1u);
+  std::size_t moved = 0;  // triangles with a corner beyond
+  for (const Triangle& t : mesh.triangles)
+    moved += std::max({mesh.vertices[t[0]].x, mesh.vertices[t[1]].x, mesh.vertices[t[2]].x}) > 0.2;
+  EXPECT_EQ(side.triangles, moved);
+  EXPECT_GT(side.triangles, 0u);
+  EXPECT_LT(side.triangles, mesh.triangles.size());
+}
+
+TEST(DefaultArea, HoldsEveryPieceBeyondALineThatCrossesTheOutlineFourTimes) {
+  // The U's arms (x in [-10, -5] and [5, 10], up to y = 10) above the line y = 0: both
+  // turn, as a sheet folded along a straight line turns all of it beyond the line.
+  const FlatMesh mesh = triangulate_ring(test::u_shape());
+  const FoldableArea side = default_area(mesh, default_line({-10, 0}, {10, 0}), {7, 9});
+  EXPECT_EQ(side.side, 1);
+  EXPECT_NEAR(side.area, 2 * 5 * 10, 1e-9);
+  EXPECT_TRUE(point_in_ring(side.polygon, {-7.5, 5}));
+  EXPECT_TRUE(point_in_ring(side.polygon, {7.5, 5}));
+  EXPECT_FALSE(point_in_ring(side.polygon, {0, 5}));   // the notch between the arms
+  EXPECT_FALSE(point_in_ring(side.polygon, {0, -7}));  // the base stays
+  // Its ring stretch is the shortest that holds both arms' tops (and so a side of the base).
+  for (std::uint32_t i : {2u, 3u, 6u, 7u}) EXPECT_TRUE(area_holds_ring_vertex(side, i, 8)) << i;
+  EXPECT_EQ(ring_steps(side.ring_begin, side.ring_end, 8), 5u);
+}
+
+TEST(DefaultArea, LeavesRingVerticesOnTheLineOnTheAxis) {
+  // A square folded along its diagonal from corner 0 to corner 2, toward corner 1.
+  const FlatMesh mesh = triangulate_ring({{0, 0}, {2, 0}, {2, 2}, {0, 2}});
+  const FoldableArea side = default_area(mesh, default_line({0, 0}, {2, 2}), {2, 0});
+  EXPECT_EQ(side.polygon, (std::vector<Vec2>{{0, 0}, {2, 0}, {2, 2}}));
+  EXPECT_NEAR(side.area, 2, 1e-12);
+  EXPECT_EQ(side.ring_begin, 1u);
+  EXPECT_EQ(side.ring_end, 1u);
+  EXPECT_EQ(side.triangles, mesh.triangles.size());  // both hold corner 1, whichever diagonal the mesh took
+}
+
+TEST(DefaultArea, IsTheWholePartWhenNothingLiesShortOfTheLine) {
+  // A line touching the octagon at its corner 6 (0, -1): all of it is beyond.
+  const FlatMesh mesh = triangulate_ring(test::circle(8, 1));
+  const FoldableArea all = default_area(mesh, default_line({-1, -1}, {1, -1}), {0, 1});
+  EXPECT_TRUE(all.whole);
+  EXPECT_EQ(all.side, 0);
+  EXPECT_EQ(all.triangles, mesh.triangles.size());
+  EXPECT_TRUE(default_area(mesh, default_line({-1, -1}, {1, -1}), {5, -1}).whole);  // no side to pick
+}
+
+TEST(PickArea, PicksTheDefaultSideOnlyBeyondItsLine) {
+  const FlatMesh mesh = triangulate_ring(test::u_shape());
+  const std::vector<FoldableArea> areas{default_area(mesh, default_line({-10, 0}, {10, 0}), {7, 9})};
+  EXPECT_EQ(pick_area(mesh, areas, {-7.5, 8}), std::optional<std::size_t>{0});
+  EXPECT_EQ(pick_area(mesh, areas, {7.5, 2}), std::optional<std::size_t>{0});
+  EXPECT_FALSE(pick_area(mesh, areas, {0, -7}).has_value());  // the side that stays
+  EXPECT_FALSE(pick_area(mesh, areas, {0, 5}).has_value());   // outside the part
 }
 
 }  // namespace

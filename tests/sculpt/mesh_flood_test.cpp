@@ -58,5 +58,19 @@ TEST(VerticesIn, HoldsEveryVertexForTheWholePart) {
   EXPECT_TRUE(std::all_of(in.begin(), in.end(), [](char c) { return c; }));
 }
 
+TEST(VerticesIn, HoldsTheVerticesStrictlyBeyondTheLineForTheDefaultSide) {
+  const Part part = lobes();
+  FoldableArea side;
+  side.side = 1;  // left of the line upward: x < 5
+  const std::vector<char> in = vertices_in(part.flat, vertex_neighbours(part.flat.triangles, part.flat.vertices.size()), side, {5, -20}, {5, 20});
+  std::size_t held = 0;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    EXPECT_EQ(static_cast<bool>(in[i]), part.flat.vertices[i].x < 5) << i;
+    held += in[i];
+  }
+  EXPECT_GT(held, 0u);
+  EXPECT_LT(held, in.size());
+}
+
 }  // namespace
 }  // namespace orchid
