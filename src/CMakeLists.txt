@@ -27,6 +27,7 @@ orchid_stage(geometry SOURCES
   geometry/ring_crossing.cpp
   geometry/mesh_adjacency.cpp
   geometry/mesh_normals.cpp
+  geometry/sharp_edges.cpp
   geometry/ring_order.cpp)
 
 # The only CGAL user. CGAL's compile definitions (CGAL_USE_GMPXX and the rest) and the
@@ -64,6 +65,7 @@ orchid_stage(preprocess SOURCES preprocess/outline.cpp DEPENDS geometry cgal)
 
 orchid_stage(cutout SOURCES
   cutout/lattice.cpp
+  cutout/hinge_cut.cpp
   cutout/cutout_surface.cpp
   cutout/triangle_dual.cpp
   cutout/teddy_pruning.cpp
@@ -91,6 +93,7 @@ orchid_stage(sculpt SOURCES
   sculpt/part.cpp
   sculpt/mesh_flood.cpp
   sculpt/fold_stretch.cpp
+  sculpt/fold_targets.cpp
   sculpt/fold_plan.cpp
   sculpt/fold_part.cpp
   sculpt/pose.cpp

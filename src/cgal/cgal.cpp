@@ -16,6 +16,8 @@
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <optional>
+#include <stdexcept>
 #include <utility>
 
 namespace orchid {
@@ -30,8 +32,10 @@ using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constrai
 using Point = K::Point_2;
 
 // Nesting level of each face: 0 outside, 1 inside the outline. A breadth-first walk
-// from the infinite face that only steps up a level across a constrained edge.
-void mark_inside(Cdt& cdt) {
+// from the infinite face that only steps up a level across an edge `bounds` names (the
+// constrained edges, or only the outline's where hinges are constrained too).
+template <class Bounds>
+void mark_inside(Cdt& cdt, Bounds&& bounds) {
   for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -1;
   std::deque<std::pair<Cdt::Face_handle, int>> frontier{{cdt.infinite_face(), 0}};
   std::deque<std::pair<Cdt::Face_handle, int>> next_level;
@@ -44,7 +48,7 @@ void mark_inside(Cdt& cdt) {
       for (int i = 0; i < 3; ++i) {
         Cdt::Face_handle n = f->neighbor(i);
         if (n->info() != -1) continue;
-        if (cdt.is_constrained({f, i}))
+        if (bounds(f, i))
           next_level.push_back({n, level + 1});
         else
           frontier.push_back({n, level});
@@ -54,12 +58,12 @@ void mark_inside(Cdt& cdt) {
   }
 }
 
-FlatMesh collect(Cdt& cdt, const std::vector<Vec2>& ring, const std::vector<Vec2>& interior) {
-  mark_inside(cdt);
+// The faces mark_inside put at an odd level, as a FlatMesh of `vertices` whose first
+// `boundary_count` are the ring.
+FlatMesh odd_faces(Cdt& cdt, std::vector<Vec2> vertices, std::size_t boundary_count) {
   FlatMesh mesh;
-  mesh.vertices = ring;
-  mesh.vertices.insert(mesh.vertices.end(), interior.begin(), interior.end());
-  mesh.boundary_count = ring.size();
+  mesh.vertices = std::move(vertices);
+  mesh.boundary_count = boundary_count;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     if (f->info() % 2 != 1) continue;
     Triangle t{f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
@@ -83,6 +87,13 @@ FlatMesh collect(Cdt& cdt, const std::vector<Vec2>& ring, const std::vector<Vec2
   return mesh;
 }
 
+FlatMesh collect(Cdt& cdt, const std::vector<Vec2>& ring, const std::vector<Vec2>& interior) {
+  mark_inside(cdt, [&](Cdt::Face_handle f, int i) { return cdt.is_constrained({f, i}); });
+  std::vector<Vec2> vertices = ring;
+  vertices.insert(vertices.end(), interior.begin(), interior.end());
+  return odd_faces(cdt, std::move(vertices), ring.size());
+}
+
 std::vector<std::pair<Point, std::uint32_t>> with_indices(const std::vector<Vec2>& ring,
                                                           const std::vector<Vec2>& interior) {
   std::vector<std::pair<Point, std::uint32_t>> points;
@@ -90,6 +101,23 @@ std::vector<std::pair<Point, std::uint32_t>> with_indices(const std::vector<Vec2
   for (const Vec2& p : ring) points.push_back({Point(p.x, p.y), static_cast<std::uint32_t>(points.size())});
   for (const Vec2& p : interior) points.push_back({Point(p.x, p.y), static_cast<std::uint32_t>(points.size())});
   return points;
+}
+
+// Every point inserted (spatially sorted), each tagged with its index; their handles by index.
+std::vector<Cdt::Vertex_handle> insert_points(Cdt& cdt, const std::vector<Vec2>& points) {
+  const auto tagged = with_indices(points, {});
+  cdt.insert(tagged.begin(), tagged.end());
+  std::vector<Cdt::Vertex_handle> handles(tagged.size());
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) handles[v->info()] = v;
+  return handles;
+}
+
+// Whether the edge (f, i) joins two points that follow one another on the outline loop,
+// `next[k]` being the point after point k (kNone off the outline).
+constexpr std::uint32_t kNone = UINT32_MAX;
+bool on_outline(Cdt::Face_handle f, int i, const std::vector<std::uint32_t>& next) {
+  const std::uint32_t u = f->vertex(Cdt::cw(i))->info(), v = f->vertex(Cdt::ccw(i))->info();
+  return next[u] == v || next[v] == u;
 }
 
 }  // namespace
@@ -110,6 +138,27 @@ FlatMesh triangulate_ring(const std::vector<Vec2>& ring, const std::vector<Vec2>
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) handles[v->info()] = v;
   for (std::size_t i = 0; i < ring.size(); ++i) cdt.insert_constraint(handles[i], handles[(i + 1) % ring.size()]);
   return collect(cdt, ring, interior);
+}
+
+std::optional<FlatMesh> triangulate_with_hinges(const HingedSheet& sheet) {
+  const std::size_t n = sheet.points.size();
+  std::vector<std::uint32_t> next(n, kNone);
+  for (std::size_t k = 0; k < sheet.outline.size(); ++k)
+    next[sheet.outline[k]] = sheet.outline[(k + 1) % sheet.outline.size()];
+  Cdt cdt;
+  try {
+    const std::vector<Cdt::Vertex_handle> handles = insert_points(cdt, sheet.points);
+    // A point listed twice shares one vertex: its index then is not its own.
+    for (std::size_t k = 0; k < n; ++k)
+      if (handles[k] == Cdt::Vertex_handle() || handles[k]->info() != k) return std::nullopt;
+    for (std::size_t k = 0; k < n; ++k)
+      if (next[k] != kNone) cdt.insert_constraint(handles[k], handles[next[k]]);
+    for (const auto& [u, v] : sheet.hinges) cdt.insert_constraint(handles[u], handles[v]);
+  } catch (const std::exception&) {  // constraints that cross: a hinge set it cannot take
+    return std::nullopt;
+  }
+  mark_inside(cdt, [&](Cdt::Face_handle f, int i) { return cdt.is_constrained({f, i}) && on_outline(f, i, next); });
+  return odd_faces(cdt, sheet.points, sheet.ring_size);
 }
 
 FlatMesh triangulate_ring_as_polyline_constraint(const std::vector<Vec2>& ring) {

@@ -14,7 +14,8 @@ double estimate_lattice_points(double area, double spacing) {
   return std::fabs(area) / (spacing * spacing * std::sqrt(3.0) / 2.0);
 }
 
-std::vector<Vec2> interior_lattice(const std::vector<Vec2>& ring, double spacing, double clearance) {
+std::vector<Vec2> interior_lattice(const std::vector<Vec2>& ring, double spacing, double clearance,
+                                   const std::vector<Segment>& keep_clear) {
   std::vector<Vec2> points;
   const std::size_t n = ring.size();
   if (n < 3 || !(spacing > 0)) return points;
@@ -45,6 +46,7 @@ std::vector<Vec2> interior_lattice(const std::vector<Vec2>& ring, double spacing
   // thin, diagonal outline).
   std::vector<Segment> edges;
   for (std::size_t i = 0; i < n; ++i) edges.push_back({ring[i], ring[(i + 1) % n]});
+  edges.insert(edges.end(), keep_clear.begin(), keep_clear.end());
   // Cells no smaller than the box shared among 4 per edge, as they were before the grid
   // was shared: finer ones cost more to walk than they save (BM_CutoutSurface).
   const double box_area = std::max(box.size().x * box.size().y, 1e-300);

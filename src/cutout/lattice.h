@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "geometry/segment_grid.h"
 #include "geometry/vec.h"
 
 namespace orchid {
@@ -17,8 +18,10 @@ namespace orchid {
 // grid has no four cocircular points, so its Delaunay triangulation is unique.
 // Rows are found by a scanline over the ring's edges, and the clearance by a bucket
 // grid of the edges (geometry/segment_grid.h): O(n + points) for a ring whose edges are
-// about `spacing` long.
-std::vector<Vec2> interior_lattice(const std::vector<Vec2>& ring, double spacing, double clearance);
+// about `spacing` long. Points are kept `clearance` from the segments `keep_clear` too (a
+// part's hinges, cutout/hinge_cut.h), as from the ring.
+std::vector<Vec2> interior_lattice(const std::vector<Vec2>& ring, double spacing, double clearance,
+                                   const std::vector<Segment>& keep_clear = {});
 
 // How many points interior_lattice would return, roughly (area over a lattice cell),
 // so that absurd requests can be refused before any work.

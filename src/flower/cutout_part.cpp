@@ -4,11 +4,15 @@
 #include "cutout/cutout_surface.h"
 #include "flower/new_part.h"
 #include "flower/part_outline.h"
+#include "geometry/sharp_edges.h"
 #include "sculpt/fold_part.h"
+#include "sculpt/fold_targets.h"
 #include "sculpt/snap.h"
 
 namespace orchid {
 namespace {
+
+constexpr double kSharpCreaseDegrees = 30;  // as modelling tools' auto-smooth
 
 // The flat mesh laid on its layer's plane, facing the viewer, uvs spanning its bounds.
 Mesh3 lay_flat(const FlatMesh& flat, double z) {
@@ -34,10 +38,14 @@ std::optional<Part> build_cutout_part(const Document& doc, const Component& c, c
   const std::optional<PreparedOutline> outline = part_outline(doc, c, limits, problems);
   if (!outline) return std::nullopt;
   Part part = new_part(c, SurfaceKind::Cutout);
-  part.flat = build_cutout_surface(outline->ring, outline->spacing);
   part.analysis = analyze_folds(outline->ring, doc.head);
+  // The folds' hinges first, so that the mesh has them as edges (sculpture paper 6.4, 9).
+  const FoldTargets targets = pick_fold_targets(ops, part);
+  part.flat = build_cutout_surface(outline->ring, outline->spacing, hinge_lines(targets));
   part.mesh = lay_flat(part.flat, plane_z);
-  if (!fold_part(part, ops, plane_z, problems, limits.fold_stretch)) return std::nullopt;
+  if (!fold_part(part, targets, ops, plane_z, problems, limits.fold_stretch)) return std::nullopt;
+  // A hinge turned through more than this shows as a crease, not a shading band.
+  if (!part.folds.empty()) split_sharp_edges(part.mesh, kSharpCreaseDegrees);
   if (c.snap) snap_to_head(part.mesh, outline->ring, doc.head);
   return part;
 }

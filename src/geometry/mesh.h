@@ -13,7 +13,8 @@ namespace orchid {
 using Triangle = std::array<std::uint32_t, 3>;
 
 // A triangulated region of the plane. Triangles are counter-clockwise. The first
-// `boundary_count` vertices are the outline, in ring order; the rest are interior.
+// `boundary_count` vertices are the outline, in ring order; the rest are off the ring's
+// numbering: interior, or where a hinge meets a ring edge (cutout/cutout_surface.h).
 struct FlatMesh {
   std::vector<Vec2> vertices;
   std::vector<Triangle> triangles;

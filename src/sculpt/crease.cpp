@@ -92,4 +92,6 @@ std::optional<Crease> make_crease(const Operation& op, const CreaseOp& crease, c
   return made;
 }
 
+std::vector<Vec2> crease_hinge(const Crease& crease) { return {crease.axis.from, crease.axis.to}; }
+
 }  // namespace orchid

@@ -32,4 +32,9 @@ struct Crease {
 std::optional<Crease> make_crease(const Operation& op, const CreaseOp& crease, const std::vector<Vec2>& ring,
                                   Problems& problems);
 
+// The line the crease's lifted piece turns about, as a polyline from where it enters the
+// outline to where it leaves (its segment of the line today): the hinge that the part's
+// level-of-detail mesh takes as edges (cutout/cutout_surface.h).
+std::vector<Vec2> crease_hinge(const Crease& crease);
+
 }  // namespace orchid

@@ -61,7 +61,13 @@ FoldRecord record_of(const PlannedFold& f, const FlatMesh& flat, const std::vect
 
 bool fold_part(Part& part, const std::vector<ShapingOp>& ops, double plane_z, Problems& problems, bool fold_stretch) {
   if (ops.empty()) return true;
-  std::optional<FoldPlan> plan = plan_folds(ops, part, plane_z, problems);
+  return fold_part(part, pick_fold_targets(ops, part), ops, plane_z, problems, fold_stretch);
+}
+
+bool fold_part(Part& part, const FoldTargets& targets, const std::vector<ShapingOp>& ops, double plane_z,
+               Problems& problems, bool fold_stretch) {
+  if (ops.empty()) return true;
+  std::optional<FoldPlan> plan = plan_folds(targets, ops, part, plane_z, problems);
   if (!plan) return false;
   std::vector<Vec3> unfolded;  // the unfolded sheet, for the stretch figures
   if (fold_stretch)

@@ -18,4 +18,9 @@ namespace orchid {
 // be done (its problem placed).
 bool fold_part(Part& part, const std::vector<ShapingOp>& ops, double plane_z, Problems& problems, bool fold_stretch);
 
+// The same, with the ops' targets picked before the part's mesh was built about their
+// hinges (sculpt/fold_targets.h, cutout/cutout_surface.h).
+bool fold_part(Part& part, const FoldTargets& targets, const std::vector<ShapingOp>& ops, double plane_z,
+               Problems& problems, bool fold_stretch);
+
 }  // namespace orchid

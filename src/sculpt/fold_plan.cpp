@@ -4,33 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <string>
 #include <variant>
 
-#include "base/quote.h"
-#include "geometry/polyline.h"
 #include "sculpt/mesh_flood.h"
 
 namespace orchid {
 namespace {
-
-// The area a fold picks: the smallest foldable area of the analysis under its "at".
-std::optional<int> picked_area(const Operation& op, const FoldOp& fold, const Part& part, Problems& problems) {
-  if (!point_in_ring(part.analysis.mesh.vertices, fold.at)) {
-    char where[96];
-    std::snprintf(where, sizeof where, "(%.6g, %.6g)", fold.at.x, fold.at.y);
-    op.problem(problems, fold.at_offset,
-               std::string("\"at\" ") + where + " is outside the outline of " + quoted_input(part.id));
-    return std::nullopt;
-  }
-  const std::optional<std::size_t> area = pick_area(part.analysis, fold.at);
-  if (!area) {
-    op.problem(problems, fold.at_offset, "no foldable area holds \"at\" (it is on an axis)");
-    return std::nullopt;
-  }
-  return static_cast<int>(*area);
-}
 
 // The fold about `axis` of the area whose polygon is `perimeter`, with the operation's
 // law and options; its angle is left to fold_angle.
@@ -118,27 +97,18 @@ std::optional<PlannedFold> plan_fold(const ShapingOp& shaping, int area_index, c
 
 }  // namespace
 
-std::optional<FoldPlan> plan_folds(const std::vector<ShapingOp>& ops, const Part& part, double plane_z,
-                                   Problems& problems) {
+std::optional<FoldPlan> plan_folds(const FoldTargets& targets, const std::vector<ShapingOp>& ops, const Part& part,
+                                   double plane_z, Problems& problems) {
   FoldPlan plan;
-  FoldSites sites(part.analysis);  // and the creases' as they are made
+  plan.creases = targets.creases;
   // Once for all the part's folds.
   const VertexNeighbours next = vertex_neighbours(part.flat.triangles, part.flat.vertices.size());
   bool ok = true;
-  for (const ShapingOp& shaping : ops) {
-    const Operation& op = *shaping.op;
-    std::optional<int> area;
-    if (const FoldOp* fold = std::get_if<FoldOp>(&op.action)) {
-      area = picked_area(op, *fold, part, problems);
-    } else if (const CreaseOp* line = std::get_if<CreaseOp>(&op.action)) {
-      if (auto crease = make_crease(op, *line, part.analysis.mesh.vertices, problems)) {
-        sites.add(*crease);
-        area = static_cast<int>(sites.areas.size() - crease->pieces.size() + crease->lifted);
-        plan.creases.push_back(std::move(*crease));
-      }
-    }
+  for (std::size_t i = 0; i < ops.size(); ++i) {
+    // Each operation's problems in turn, those of its target first.
+    for (const Problem& p : targets.problems[i].list()) problems.add(p);
     std::optional<PlannedFold> f;
-    if (area) f = plan_fold(shaping, *area, sites, part, next, plane_z, problems);
+    if (targets.areas[i]) f = plan_fold(ops[i], *targets.areas[i], targets.sites, part, next, plane_z, problems);
     if (!f) {
       ok = false;
       continue;
@@ -151,6 +121,11 @@ std::optional<FoldPlan> plan_folds(const std::vector<ShapingOp>& ops, const Part
   std::stable_sort(plan.folds.begin(), plan.folds.end(),
                    [](const PlannedFold& x, const PlannedFold& y) { return x.depth > y.depth; });
   return plan;
+}
+
+std::optional<FoldPlan> plan_folds(const std::vector<ShapingOp>& ops, const Part& part, double plane_z,
+                                   Problems& problems) {
+  return plan_folds(pick_fold_targets(ops, part), ops, part, plane_z, problems);
 }
 
 }  // namespace orchid

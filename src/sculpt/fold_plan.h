@@ -12,15 +12,10 @@
 #include "document/operation.h"
 #include "sculpt/crease.h"
 #include "sculpt/fold.h"
+#include "sculpt/fold_targets.h"
 #include "sculpt/part.h"
 
 namespace orchid {
-
-// A fold or crease of a part, with its index among all the flower's operations.
-struct ShapingOp {
-  std::size_t index = 0;
-  const Operation* op = nullptr;
-};
 
 struct PlannedFold {
   std::size_t operation = 0;  // its index among all the flower's operations
@@ -38,10 +33,15 @@ struct FoldPlan {
 };
 
 // The plan of the folds and creases `ops` on `part` (its flat layout, its analysis, no
-// creases yet), its sheet lying at height plane_z. A fold picks the smallest area under
-// its "at" and lifts it by its angle, or by the angle that shows its drag; a crease lifts
-// the piece holding its "side" as a hinge (rigidity 1). nullopt if any operation cannot
-// be done, each such problem placed at its operation.
+// creases yet), its sheet lying at height plane_z, given their `targets`
+// (sculpt/fold_targets.h, picked from the same ops): a fold lifts its area by its angle,
+// or by the angle that shows its drag; a crease lifts the piece holding its "side" as a
+// hinge (rigidity 1). nullopt if any operation cannot be done, each such problem placed
+// at its operation, in the operations' order.
+std::optional<FoldPlan> plan_folds(const FoldTargets& targets, const std::vector<ShapingOp>& ops, const Part& part,
+                                   double plane_z, Problems& problems);
+
+// The same, the targets picked first (on a part whose mesh was built without them).
 std::optional<FoldPlan> plan_folds(const std::vector<ShapingOp>& ops, const Part& part, double plane_z,
                                    Problems& problems);
 
