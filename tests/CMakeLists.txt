@@ -20,6 +20,7 @@ add_executable(orchid_tests
   geometry/ring_index_test.cpp
   geometry/mesh_adjacency_test.cpp
   geometry/mesh_normals_test.cpp
+  geometry/sharp_edges_test.cpp
   geometry/ring_order_test.cpp
   cgal/triangulate_test.cpp
   document/units_test.cpp
@@ -37,6 +38,7 @@ add_executable(orchid_tests
   preprocess/outline_test.cpp
   cutout/lattice_test.cpp
   cutout/cutout_surface_test.cpp
+  cutout/hinge_cut_test.cpp
   cutout/triangle_dual_test.cpp
   cutout/teddy_pruning_test.cpp
   cutout/fold_chains_test.cpp
@@ -68,6 +70,7 @@ add_executable(orchid_tests
   flower/part_outline_test.cpp
   flower/new_part_test.cpp
   flower/cutout_part_test.cpp
+  flower/cutout_hinges_test.cpp
   flower/column_part_test.cpp
   flower/three_stroke_part_test.cpp
   flower/profile_part_test.cpp

@@ -13,12 +13,19 @@ std::vector<char> vertices_in(const FlatMesh& flat, const VertexNeighbours& next
     const double d3 = cross(q - p, from - p), d4 = cross(q - p, to - p);
     return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
   };
+  // On the axis between its ends: such a vertex touches both sides (a hinge is a row of
+  // mesh edges, cutout/cutout_surface.h), so it is held but never flooded from.
+  auto on_axis = [&](Vec2 q) {
+    return std::fabs(cross(to - from, q - from)) <= 1e-12 * dot(to - from, to - from) && dot(q - from, to - from) >= 0 &&
+           dot(q - to, from - to) >= 0;
+  };
   std::vector<std::uint32_t> stack;
   for (std::uint32_t i = 0; i < flat.boundary_count; ++i) {
     if (!area_holds_ring_vertex(area, i, flat.boundary_count)) continue;
     in[i] = 1;
     // The axis's own ends touch both sides: the flood does not start from them.
     if (area.polygon.empty() && (i == area.ring_begin || i == area.ring_end)) continue;
+    if (on_axis(flat.vertices[i])) continue;
     stack.push_back(i);
   }
   while (!stack.empty()) {
@@ -27,9 +34,7 @@ std::vector<char> vertices_in(const FlatMesh& flat, const VertexNeighbours& next
     for (std::uint32_t w : next[v]) {
       if (in[w] || crosses_axis(flat.vertices[v], flat.vertices[w])) continue;
       // Nor does it pass through a vertex on the axis line between its ends.
-      const Vec2 q = flat.vertices[w];
-      if (std::fabs(cross(to - from, q - from)) <= 1e-12 * dot(to - from, to - from) &&
-          dot(q - from, to - from) >= 0 && dot(q - to, from - to) >= 0) {
+      if (on_axis(flat.vertices[w])) {
         in[w] = 1;
         continue;
       }

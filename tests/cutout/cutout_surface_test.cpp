@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "geometry/polyline.h"
 #include "mesh_checks.h"
 #include "preprocess/outline.h"
@@ -44,6 +46,68 @@ TEST(CutoutSurfaceBoundary, KeepsTheRingAsTheFirstVertices) {
   const FlatMesh mesh = build_cutout_surface(ring, 1.0);
   ASSERT_EQ(mesh.boundary_count, ring.size());
   for (std::size_t i = 0; i < ring.size(); ++i) EXPECT_EQ(mesh.vertices[i], ring[i]);
+}
+
+}  // namespace
+}  // namespace orchid
+
+namespace orchid {
+namespace {
+
+bool has_edge(const FlatMesh& mesh, std::uint32_t u, std::uint32_t v) {
+  for (const Triangle& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k)
+      if ((t[k] == u && t[(k + 1) % 3] == v) || (t[k] == v && t[(k + 1) % 3] == u)) return true;
+  return false;
+}
+
+TEST(CutoutSurfaceHinges, WithNoHingesIsTheMeshWithout) {
+  const auto ring = prepared(test::dumbbell(0.2), 0.6);
+  const FlatMesh a = build_cutout_surface(ring, 0.6), b = build_cutout_surface(ring, 0.6, {});
+  EXPECT_EQ(a.vertices, b.vertices);
+  EXPECT_EQ(a.triangles, b.triangles);
+}
+
+TEST(CutoutSurfaceHinges, MakesAChordBetweenRingVerticesARowOfEdgesWithTheLatticeClear) {
+  const auto ring = prepared(test::circle(200, 15), 1.0);
+  const std::uint32_t i0 = 5, i1 = static_cast<std::uint32_t>(ring.size() / 2 + 5);
+  const Vec2 from = ring[i0], to = ring[i1];
+  const FlatMesh mesh = build_cutout_surface(ring, 1.0, {{from, to}});
+  EXPECT_TRUE(test::is_manifold_disk(mesh));
+  EXPECT_NEAR(test::total_area(mesh), signed_area(ring), 1e-9 * signed_area(ring));
+  EXPECT_EQ(mesh.boundary_count, ring.size());
+  // The vertices on the chord, in order along it, joined by edges.
+  std::vector<std::pair<double, std::uint32_t>> on;
+  const Vec2 d = to - from;
+  for (std::uint32_t i = 0; i < mesh.vertices.size(); ++i) {
+    const double off = distance_to_segment(mesh.vertices[i], from, to);
+    if (off < 1e-9) {
+      on.push_back({dot(mesh.vertices[i] - from, d), i});
+    } else if (i >= mesh.boundary_count) {
+      EXPECT_GT(off, 0.4) << "a lattice point next to the hinge";
+    }
+  }
+  std::sort(on.begin(), on.end());
+  ASSERT_GT(on.size(), 20u);
+  EXPECT_EQ(on.front().second, i0);
+  EXPECT_EQ(on.back().second, i1);
+  for (std::size_t k = 0; k + 1 < on.size(); ++k) EXPECT_TRUE(has_edge(mesh, on[k].second, on[k + 1].second));
+}
+
+TEST(CutoutSurfaceHinges, SplitsRingEdgesWhereACreaseMeetsThemAndKeepsTheRingNumbered) {
+  const auto ring = prepared(test::rectangle(20, 10), 0.5);
+  const FlatMesh mesh = build_cutout_surface(ring, 0.5, {{{11, -2}, {14, 12}}});
+  EXPECT_NEAR(test::total_area(mesh), 200, 1e-9);
+  ASSERT_EQ(mesh.boundary_count, ring.size());
+  for (std::size_t i = 0; i < ring.size(); ++i) EXPECT_EQ(mesh.vertices[i], ring[i]);
+  for (const Triangle& t : mesh.triangles) {
+    const Vec2 a = mesh.vertices[t[0]], b = mesh.vertices[t[1]], c = mesh.vertices[t[2]];
+    EXPECT_GT(cross(b - a, c - a), 0);
+    // No triangle straddles the crease: its corners are all on one side or on it.
+    const auto side = [](Vec2 p) { return cross(Vec2{3, 14}, p - Vec2{11, -2}); };
+    const double lo = std::min({side(a), side(b), side(c)}), hi = std::max({side(a), side(b), side(c)});
+    EXPECT_FALSE(lo < -1e-9 && hi > 1e-9);
+  }
 }
 
 }  // namespace
