@@ -6,6 +6,7 @@
 #include <string>
 
 #include "documents.h"
+#include "sculpt/fold_stretch.h"
 
 namespace orchid {
 namespace {
@@ -24,18 +25,9 @@ std::string mitten(const std::string& ops) {
     "operations": [)") + ops + "]}";
 }
 
-// The worst |3D edge / flat edge - 1| over the part's mesh as folded by all its operations.
-double final_stretch(const Part& part) {
-  double worst = 0;
-  // The mesh's copies (sharp edges) share their originals' flat places: compare through flat triangles.
-  for (const Triangle& t : part.flat.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const auto a = t[k], b = t[(k + 1) % 3];
-      worst = std::max(worst, std::fabs(length(part.mesh.positions[b] - part.mesh.positions[a]) /
-                                            distance(part.flat.vertices[a], part.flat.vertices[b]) - 1));
-    }
-  return worst;
-}
+// The worst |3D edge / flat edge - 1| over the part's mesh as folded by all its
+// operations (the sharp edges' copies come after the flat layout's vertices).
+double final_stretch(const Part& part) { return worst_stretch(part.flat, part.mesh.positions); }
 
 const Part& built(const std::string& text, std::optional<Flower>& flower) {
   Problems problems;
