@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_shapes.h"
+#include "cutout/cutout_surface.h"
 #include "cutout/lattice.h"
 #include "cgal/triangulate.h"
 #include "preprocess/outline.h"
@@ -42,6 +43,41 @@ void BM_CutoutSurface(benchmark::State& state) {
   state.SetComplexityN(state.range(0));
 }
 BENCHMARK(BM_CutoutSurface)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oNLogN);
+
+// The cutout build (cutout/cutout_surface.h) with a part's hinges as constraints against
+// the same build without: two straight lines across the petal and a curved crease of 16
+// segments, clipped, divided at the spacing and kept clear of the lattice (issue 11 asks
+// for at most 1.2 x the build without, in the same run). The lattice spacing is chosen as
+// in BM_CutoutSurface.
+std::vector<std::vector<Vec2>> bench_hinges() {
+  std::vector<Vec2> curve;
+  for (int k = 0; k <= 16; ++k) {
+    const double a = -0.9 + 1.8 * k / 16.0;
+    curve.push_back({-30 + 45 * std::cos(a), 45 * std::sin(a)});
+  }
+  return {{{-40, 0.3}, {40, 0.3}}, {{-2.1, -40}, {1.7, 40}}, curve};
+}
+
+void cutout_build(benchmark::State& state, bool hinged) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto input = bench::wavy_outline(n);
+  const auto ring = std::get<PreparedOutline>(prepare_outline(input, bench::spacing_for(input))).ring;
+  const double area = 0.5 * 1.09 * M_PI * 400;
+  const double lattice = std::sqrt(area / (0.866 * static_cast<double>(n)));
+  const std::vector<std::vector<Vec2>> hinges = hinged ? bench_hinges() : std::vector<std::vector<Vec2>>{};
+  std::size_t vertices = 0;
+  for (auto _ : state) {
+    const FlatMesh mesh = build_cutout_surface(ring, lattice, hinges);
+    vertices = mesh.vertices.size();
+    benchmark::DoNotOptimize(mesh);
+  }
+  state.counters["vertices"] = static_cast<double>(vertices);
+  state.SetComplexityN(state.range(0));
+}
+void BM_CutoutBuild(benchmark::State& state) { cutout_build(state, false); }
+void BM_CutoutBuildHinged(benchmark::State& state) { cutout_build(state, true); }
+BENCHMARK(BM_CutoutBuild)->RangeMultiplier(10)->Range(1000, 100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CutoutBuildHinged)->RangeMultiplier(10)->Range(1000, 100000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace orchid
