@@ -88,6 +88,8 @@ orchid_stage(sculpt SOURCES
   sculpt/fold.cpp
   sculpt/snap.cpp
   sculpt/crease.cpp
+  sculpt/curved_crease.cpp
+  sculpt/hinge_flood.cpp
   sculpt/part.cpp
   sculpt/mesh_flood.cpp
   sculpt/fold_stretch.cpp

@@ -17,7 +17,7 @@ layer 0..15 (and whole numbers), ripple count 0..64 and height >= 0, detail > 0,
 and crease angle, rotate yaw and pitch -360..360, arrange sepals and petals 0..180,
 fold arc and rigidity 0..1, law, a fold's angle or drag, modifier across (0, 1)
 exclusive, across curve x -1..1, along t 0..1, modifier point counts and forms, stroke
-point counts (outline 3, axis/left/right 2, profile 3, crease line exactly 2),
+point counts (outline 3, axis/left/right 2, profile 3, crease line 2 to 256),
 components 1..256, material colour pattern, materials not read yet (texture, bump,
 pattern), units, format, kind, snap's type, unknown keys.
 
@@ -180,7 +180,9 @@ case("profile points", "3", True, component("lip", "profile", [[-8, -3], [0, -20
 case("profile points", "2", False, component("lip", "profile", [[-8, -3], [8, -3]]))
 case("crease line points", "2", True, operation("crease", "line", [[29, 10], [51, 10]]))
 case("crease line points", "1", False, operation("crease", "line", [[29, 10]]))
-case("crease line points", "3", False, operation("crease", "line", [[29, 10], [40, 11], [51, 10]]))
+case("crease line points", "3", True, operation("crease", "line", [[29, 10], [40, 11], [51, 10]]))
+case("crease line points", "256", True, operation("crease", "line", [[29 + 22 * i / 255, 10] for i in range(256)]))
+case("crease line points", "257", False, operation("crease", "line", [[29 + 22 * i / 256, 10] for i in range(257)]))
 
 
 def components(n):

@@ -26,12 +26,14 @@ inline constexpr int kMaxRippleCount = 64;
 inline constexpr double kMaxTurnDegrees = 360;
 // arrange's "sepals" and "petals": 0 to this many degrees from the dorsal sepal.
 inline constexpr double kMaxArrangeDegrees = 180;
-// The fewest points of each stroke; a crease line has exactly 2 (curved creases later).
+// The fewest points of each stroke; a crease line has 2 (straight) or more (a curved crease,
+// a polyline), at most kMaxCreaseLinePoints: each point costs every vertex it lifts a segment.
 inline constexpr std::size_t kMinThreeStrokePoints = 2;  // axis, left, right
 inline constexpr std::size_t kMinProfilePoints = 3;
 inline constexpr std::size_t kMinOutlinePoints = 3;  // distinct ones, checked by the flower
 inline constexpr std::size_t kMinModifierPoints = 2;
-inline constexpr std::size_t kCreaseLinePoints = 2;
+inline constexpr std::size_t kMinCreaseLinePoints = 2;
+inline constexpr std::size_t kMaxCreaseLinePoints = 256;
 // A modifier across the part: its curve's x from the left edge (-1) to the right (+1).
 inline constexpr double kAcrossMinX = -1, kAcrossMaxX = 1;
 // A modifier along the part: its curve's t from the base (0) to the tip (1).

@@ -3,6 +3,7 @@
 // and arrange, section 8.3), each kind's fields checked by its own function.
 #include "document/read_operation.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -81,10 +82,12 @@ CreaseOp read_crease(FieldReader& r, ObjectKeys& keys, const JsonValue& body, st
     crease.line_offset = line->offset;
     if (auto s = r.stroke(*line, "line")) {
       crease.line = s->points;
-      if (crease.line.size() > format::kCreaseLinePoints)
-        r.error(line->offset,
-                "a curved crease (a \"line\" of more than 2 points) is not supported by this version of orchidc yet");
-      else if (crease.line.size() < 2 || crease.line[0] == crease.line[1])
+      const bool distinct = std::any_of(crease.line.begin(), crease.line.end(),
+                                        [&](Vec2 p) { return p != crease.line.front(); });
+      if (crease.line.size() > format::kMaxCreaseLinePoints)
+        r.error(line->offset, "a crease \"line\" has at most " + std::to_string(format::kMaxCreaseLinePoints) +
+                                  " points (it has " + std::to_string(crease.line.size()) + ")");
+      else if (crease.line.size() < format::kMinCreaseLinePoints || !distinct)
         r.error(line->offset, "a crease \"line\" needs 2 distinct points");
     }
   } else {

@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "geometry/polyline.h"
+
 namespace orchid {
 namespace {
 
@@ -15,6 +17,14 @@ double rounded(double x) {
 }
 
 nlohmann::json point(Vec2 p) { return nlohmann::json::array({rounded(p.x), rounded(p.y)}); }
+
+// The hinge polyline of axis `i` of the part's fold sites when it is a curved crease's
+// (the creases' axes follow the analysis's); empty for a straight axis.
+std::vector<Vec2> curved_hinge(const Part& part, std::size_t i) {
+  if (i < part.analysis.axes.size()) return {};
+  const Crease& crease = part.creases.at(i - part.analysis.axes.size());
+  return is_curved(crease) ? crease_hinge(crease) : std::vector<Vec2>{};
+}
 
 nlohmann::ordered_json class_counts(const FoldAnalysis& a, bool after) {
   std::size_t t = 0, s = 0, j = 0;
@@ -58,6 +68,11 @@ std::string write_analysis_json(const Flower& flower) {
       axis["id"] = i;
       axis["from"] = point(sites.axes[i].from);
       axis["to"] = point(sites.axes[i].to);
+      const std::vector<Vec2> hinge = curved_hinge(part, i);  // a curved crease: its polyline too
+      if (!hinge.empty()) {
+        axis["line"] = nlohmann::ordered_json::array();
+        for (Vec2 p : hinge) axis["line"].push_back(nlohmann::ordered_json(point(p)));
+      }
       axis["kind"] = axis_kind_name(sites.axes[i].kind);
       c["fold_axes"].push_back(axis);
     }
@@ -187,10 +202,17 @@ std::string write_analysis_svg(const Flower& flower) {
     // Axes, numbered as in the analysis JSON.
     for (std::size_t i = 0; i < sites.axes.size(); ++i) {
       const FoldAxis& axis = sites.axes[i];
-      s.text("<line x1=\"").num(axis.from.x).text("\" y1=\"").num(-axis.from.y).text("\" x2=\"").num(axis.to.x)
-          .text("\" y2=\"").num(-axis.to.y).text("\" stroke=\"#c0183c\" stroke-width=\"").num(line * 3)
-          .text("\" stroke-linecap=\"round\"/>\n");
-      const Vec2 mid = (axis.from + axis.to) * 0.5;
+      const std::vector<Vec2> hinge = curved_hinge(part, i);
+      if (hinge.empty()) {
+        s.text("<line x1=\"").num(axis.from.x).text("\" y1=\"").num(-axis.from.y).text("\" x2=\"").num(axis.to.x)
+            .text("\" y2=\"").num(-axis.to.y);
+      } else {  // a curved crease, drawn along its curve
+        s.text("<polyline points=\"");
+        for (std::size_t k = 0; k < hinge.size(); ++k) s.text(k ? " " : "").xy(hinge[k]);
+        s.text("\" fill=\"none\" stroke-linejoin=\"round");
+      }
+      s.text("\" stroke=\"#c0183c\" stroke-width=\"").num(line * 3).text("\" stroke-linecap=\"round\"/>\n");
+      const Vec2 mid = hinge.empty() ? (axis.from + axis.to) * 0.5 : point_at_fraction(hinge, 0.5);
       s.text("<text x=\"").num(mid.x).text("\" y=\"").num(-mid.y).text("\" font-family=\"sans-serif\" font-size=\"")
           .num(size / 28).text("\" fill=\"#c0183c\" stroke=\"#ffffff\" stroke-width=\"").num(line * 0.8)
           .text("\" paint-order=\"stroke\" text-anchor=\"middle\">").text(std::to_string(i)).text("</text>\n");

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "geometry/mesh_normals.h"
+#include "sculpt/curved_crease.h"
 #include "sculpt/fold.h"
 #include "sculpt/fold_stretch.h"
 
@@ -32,7 +33,7 @@ class Anchors {
     for (std::size_t i = 0; i < anchors_.size(); ++i)
       if (f.moving[i] && axis_[i] != f.axis) {
         const Vec2 p = flat_[i];
-        anchors_[i] = p - f.spec.normal * dot(p - f.spec.origin, f.spec.normal);
+        anchors_[i] = f.hinge.empty() ? p - f.spec.normal * dot(p - f.spec.origin, f.spec.normal) : hinge_foot(f.hinge, p);
         axis_[i] = f.axis;
       }
   }
@@ -49,7 +50,10 @@ FoldRecord record_of(const PlannedFold& f, const FlatMesh& flat, const std::vect
   record.crease = f.crease;
   record.area = f.area;
   record.angle_degrees = f.spec.angle * 180 / M_PI;
-  if (fold_stretch) {
+  if (fold_stretch && !f.hinge.empty()) {  // a curved crease: a hinge under both laws
+    record.stretch_linear = record.stretch_isometric =
+        curved_crease_stretch(f.hinge, f.spec.angle, f.spec.plane_z, flat, f.moving, unfolded);
+  } else if (fold_stretch) {
     const FoldStretch stretch = orchid::fold_stretch(f.spec, flat, f.moving, unfolded);
     record.stretch_linear = stretch.linear;
     record.stretch_isometric = stretch.isometric;
@@ -68,7 +72,10 @@ bool fold_part(Part& part, const std::vector<ShapingOp>& ops, double plane_z, Pr
     for (Vec2 p : part.flat.vertices) unfolded.push_back({p.x, p.y, plane_z});
   Anchors anchors(part.flat.vertices);
   for (const PlannedFold& f : plan->folds) {
-    apply_fold(f.spec, anchors.for_axis(f.axis), f.moving, part.mesh.positions, &part.flat.vertices);
+    if (f.hinge.empty())
+      apply_fold(f.spec, anchors.for_axis(f.axis), f.moving, part.mesh.positions, &part.flat.vertices);
+    else
+      apply_curved_crease(f.hinge, f.spec.angle, plane_z, anchors.for_axis(f.axis), f.moving, part.mesh.positions);
     anchors.folded(f);
     part.folds.push_back(record_of(f, part.flat, unfolded, fold_stretch));
   }

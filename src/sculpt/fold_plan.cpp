@@ -10,6 +10,7 @@
 
 #include "base/quote.h"
 #include "geometry/polyline.h"
+#include "sculpt/hinge_flood.h"
 #include "sculpt/mesh_flood.h"
 
 namespace orchid {
@@ -96,9 +97,19 @@ int depth_of(const std::vector<FoldableArea>& areas, std::size_t index, std::siz
   return depth;
 }
 
-// The fold of sites.areas[area_index] that `shaping` asks for.
+// A curved crease's hinge with its lifted piece on its left: the pieces follow the ring
+// (counter-clockwise), so piece 1 lies left of the hinge in the line's order, piece 0 right.
+std::vector<Vec2> lifted_on_left(const Crease& crease) {
+  std::vector<Vec2> hinge = crease_hinge(crease);
+  if (crease.lifted == 0) std::reverse(hinge.begin(), hinge.end());
+  return hinge;
+}
+
+// The fold of sites.areas[area_index] that `shaping` asks for (`crease`: the crease it
+// lifts a piece of, if it is one).
 std::optional<PlannedFold> plan_fold(const ShapingOp& shaping, int area_index, const FoldSites& sites, const Part& part,
-                                     const VertexNeighbours& next, double plane_z, Problems& problems) {
+                                     const VertexNeighbours& next, double plane_z, const Crease* crease,
+                                     Problems& problems) {
   const Operation& op = *shaping.op;
   const FoldableArea& area = sites.areas[static_cast<std::size_t>(area_index)];
   const FoldAxis& axis = sites.axes[static_cast<std::size_t>(area.axis)];
@@ -108,7 +119,12 @@ std::optional<PlannedFold> plan_fold(const ShapingOp& shaping, int area_index, c
   f.area = area_index;
   f.axis = area.axis;
   f.spec = spec_about(axis, area_perimeter(part.analysis, area), plane_z, op);
-  f.moving = vertices_in(part.flat, next, area, axis.from, axis.to);
+  if (crease && is_curved(*crease)) {  // it turns about its curve, not about the chord
+    f.hinge = lifted_on_left(*crease);
+    f.moving = vertices_off_hinge(part.flat, next, area, f.hinge);
+  } else {
+    f.moving = vertices_in(part.flat, next, area, axis.from, axis.to);
+  }
   const std::optional<double> angle = fold_angle(op, f.spec, f.moving, part.flat, problems);
   if (!angle) return std::nullopt;
   f.spec.angle = *angle;
@@ -128,17 +144,18 @@ std::optional<FoldPlan> plan_folds(const std::vector<ShapingOp>& ops, const Part
   for (const ShapingOp& shaping : ops) {
     const Operation& op = *shaping.op;
     std::optional<int> area;
+    std::optional<Crease> crease;
     if (const FoldOp* fold = std::get_if<FoldOp>(&op.action)) {
       area = picked_area(op, *fold, part, problems);
     } else if (const CreaseOp* line = std::get_if<CreaseOp>(&op.action)) {
-      if (auto crease = make_crease(op, *line, part.analysis.mesh.vertices, problems)) {
+      if ((crease = make_crease(op, *line, part.analysis.mesh.vertices, problems))) {
         sites.add(*crease);
         area = static_cast<int>(sites.areas.size() - crease->pieces.size() + crease->lifted);
-        plan.creases.push_back(std::move(*crease));
       }
     }
     std::optional<PlannedFold> f;
-    if (area) f = plan_fold(shaping, *area, sites, part, next, plane_z, problems);
+    if (area) f = plan_fold(shaping, *area, sites, part, next, plane_z, crease ? &*crease : nullptr, problems);
+    if (crease) plan.creases.push_back(std::move(*crease));
     if (!f) {
       ok = false;
       continue;

@@ -30,6 +30,9 @@ struct PlannedFold {
   int area = 0;               // the area it folds, among the part's fold sites
   int axis = 0;               // that area's axis, among the fold sites' axes
   int depth = 0;              // larger areas whose stretch of the ring holds the area's
+  // A curved crease's hinge polyline, its lifted piece on its left (sculpt/curved_crease.h);
+  // empty for folds and straight creases, which turn about spec's line.
+  std::vector<Vec2> hinge;
 };
 
 struct FoldPlan {

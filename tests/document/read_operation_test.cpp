@@ -57,7 +57,7 @@ TEST(ReadOperation, WantsAFoldsAngleOrDragButNotBoth) {
   EXPECT_EQ(fold.arc, 0.25);
 }
 
-TEST(ReadOperation, ReadsACreaseAndRefusesACurvedOne) {
+TEST(ReadOperation, ReadsAStraightOrACurvedCrease) {
   JsonText t(R"({"crease": {"component": "c", "line": [[0, -5], [0, 5]], "side": [2, 0], "angle": 40}})");
   const auto op = read_operation(t.reader, t.root, 0);
   ASSERT_TRUE(op);
@@ -66,10 +66,18 @@ TEST(ReadOperation, ReadsACreaseAndRefusesACurvedOne) {
   EXPECT_EQ(crease->line.size(), 2u);
   EXPECT_EQ(crease->side, (Vec2{2, 0}));
   EXPECT_EQ(crease->angle, 40);
-  EXPECT_NE(
-      only_problem(R"({"crease": {"component": "c", "line": [[0, -5], [1, 0], [0, 5]], "side": [2, 0], "angle": 4}})")
-          .find("a curved crease"),
-      std::string::npos);
+  JsonText curved(R"({"crease": {"component": "c", "line": [[0, -5], [1, 0], [0, 5]], "side": [2, 0], "angle": 4}})");
+  const auto polyline = read_operation(curved.reader, curved.root, 0);
+  ASSERT_TRUE(polyline);
+  EXPECT_EQ(std::get<CreaseOp>(polyline->action).line, (std::vector<Vec2>{{0, -5}, {1, 0}, {0, 5}}));
+  EXPECT_NE(only_problem(R"({"crease": {"component": "c", "line": [[1, 1], [1, 1], [1, 1]], "side": [2, 0], "angle": 4}})")
+                .find("needs 2 distinct points"),
+            std::string::npos);
+  std::string many = "[0, 0]";
+  for (int i = 1; i < 257; ++i) many += ", [" + std::to_string(i) + ", 0]";
+  EXPECT_NE(only_problem(R"({"crease": {"component": "c", "line": [)" + many + R"(], "side": [2, 1], "angle": 4}})")
+                .find("has at most 256 points (it has 257)"),
+            std::string::npos);
   EXPECT_EQ(only_problem(R"({"crease": {"component": "c", "line": [[0, -5], [0, 5]], "side": [2, 0]}})"),
             "test.json:1:12: error: component 'c': a crease needs an \"angle\"");
 }
