@@ -54,6 +54,7 @@ add_executable(orchid_tests
   sculpt/snap_test.cpp
   sculpt/fold_test.cpp
   sculpt/crease_test.cpp
+  sculpt/curved_crease_test.cpp
   sculpt/part_test.cpp
   sculpt/mesh_flood_test.cpp
   sculpt/fold_stretch_test.cpp

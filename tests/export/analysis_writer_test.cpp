@@ -249,3 +249,47 @@ TEST(WriteAnalysisSvg, DrawsEveryTriangleAndFadesThePrunedOnes) {
 
 }  // namespace
 }  // namespace orchid
+
+namespace orchid {
+namespace {
+
+// A square creased straight across its foot and along a bent line across its top.
+Flower creased_square() {
+  const std::string text = R"({"format": "orchid/1", "components": [{"id": "q", "kind": "cutout", "detail": 1,
+    "outline": [[0, 0], [10, 0], [10, 10], [0, 10]]}], "operations": [
+    {"crease": {"component": "q", "line": [[-1, 2], [11, 2]], "side": [5, 1], "angle": 20}},
+    {"crease": {"component": "q", "line": [[-2, 5], [5, 8], [12, 5]], "side": [5, 9], "angle": 30}}]})";
+  Problems problems;
+  auto doc = read_document(SourceFile("f.json", text), problems);
+  EXPECT_TRUE(doc.has_value());
+  auto flower = build_flower(*doc, problems);
+  EXPECT_TRUE(flower.has_value()) << (problems.empty() ? "" : format_problem(problems.list()[0]));
+  return *flower;
+}
+
+TEST(WriteAnalysisJson, GivesACurvedCreaseItsLineAndAStraightOneNone) {
+  const Flower flower = creased_square();
+  const auto axes = nlohmann::json::parse(write_analysis_json(flower))["components"][0]["fold_axes"];
+  const std::size_t first = flower.parts[0].analysis.axes.size();  // the creases' axes follow
+  ASSERT_EQ(axes.size(), first + 2);
+  EXPECT_FALSE(axes[first].contains("line"));
+  const auto& curved = axes[first + 1];
+  EXPECT_EQ(curved["kind"], "crease");
+  ASSERT_TRUE(curved.contains("line"));
+  ASSERT_EQ(curved["line"].size(), 3u);
+  EXPECT_EQ(curved["line"][0], curved["from"]);
+  EXPECT_EQ(curved["line"][1], nlohmann::json::parse("[5.0, 8.0]"));
+  EXPECT_EQ(curved["line"][2], curved["to"]);
+}
+
+TEST(WriteAnalysisSvg, DrawsACurvedCreaseAlongItsPolyline) {
+  const Flower flower = creased_square();
+  const std::string svg = write_analysis_svg(flower);
+  EXPECT_TRUE(well_formed_xml(svg));
+  EXPECT_EQ(count(svg, "<polyline "), 1u);
+  EXPECT_NE(svg.find("<polyline points=\"0.000,-5.857 5.000,-8.000 10.000,-5.857\""), std::string::npos) << svg;
+  EXPECT_EQ(count(svg, "<line "), flower.parts[0].analysis.axes.size() + 1);  // the straight ones
+}
+
+}  // namespace
+}  // namespace orchid
