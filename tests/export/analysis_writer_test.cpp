@@ -24,6 +24,16 @@ std::string json_points(const std::vector<Vec2>& points) {
   return out.dump();
 }
 
+// The flower of the document `text` (a file "f.json"), failing the test if it is refused.
+Flower built(const std::string& text) {
+  Problems problems;
+  auto doc = read_document(SourceFile("f.json", text), problems);
+  EXPECT_TRUE(doc.has_value());
+  auto flower = build_flower(*doc, problems);
+  EXPECT_TRUE(flower.has_value()) << (problems.empty() ? "" : format_problem(problems.list()[0]));
+  return *flower;
+}
+
 // A card and a dumbbell, in millimetres; the dumbbell's left disc folded.
 Flower card_and_dumbbell(const std::string& name = "pair") {
   const std::string text = R"({"format": "orchid/1", "name": )" + nlohmann::json(name).dump() + R"(,
@@ -32,12 +42,7 @@ Flower card_and_dumbbell(const std::string& name = "pair") {
       {"id": "bell", "kind": "cutout", "detail": 0.7, "outline": )" +
                            json_points(test::dumbbell(0.7)) + R"(}],
     "operations": [{"fold": {"component": "bell", "at": [-15, 0], "angle": 30}}]})";
-  Problems problems;
-  auto doc = read_document(SourceFile("f.json", text), problems);
-  EXPECT_TRUE(doc.has_value());
-  auto flower = build_flower(*doc, problems);
-  EXPECT_TRUE(flower.has_value()) << (problems.empty() ? "" : format_problem(problems.list()[0]));
-  return *flower;
+  return built(text);
 }
 
 std::size_t count(const std::string& text, const std::string& what) {
@@ -259,12 +264,7 @@ Flower creased_square() {
     "outline": [[0, 0], [10, 0], [10, 10], [0, 10]]}], "operations": [
     {"crease": {"component": "q", "line": [[-1, 2], [11, 2]], "side": [5, 1], "angle": 20}},
     {"crease": {"component": "q", "line": [[-2, 5], [5, 8], [12, 5]], "side": [5, 9], "angle": 30}}]})";
-  Problems problems;
-  auto doc = read_document(SourceFile("f.json", text), problems);
-  EXPECT_TRUE(doc.has_value());
-  auto flower = build_flower(*doc, problems);
-  EXPECT_TRUE(flower.has_value()) << (problems.empty() ? "" : format_problem(problems.list()[0]));
-  return *flower;
+  return built(text);
 }
 
 TEST(WriteAnalysisJson, GivesACurvedCreaseItsLineAndAStraightOneNone) {
