@@ -40,7 +40,7 @@ HingeFrame hinge_frame(const std::vector<Vec2>& hinge, Vec2 p) {
   double total = 0;
   for (std::size_t k = 0; k + 1 < hinge.size(); ++k) total += distance(hinge[k], hinge[k + 1]);
   const double tiny = 1e-12 * total;
-  Vec2 sum_normal{0, 0};
+  Vec2 sum_normal{0, 0}, sum_foot{0, 0};
   double sum_weight = 0, sum_distance = 0;
   HingeFrame nearest;
   double nearest_d = INFINITY;
@@ -51,32 +51,31 @@ HingeFrame hinge_frame(const std::vector<Vec2>& hinge, Vec2 p) {
     const Vec2 u = d * (1 / len), n{-u.y, u.x};
     const double s = dot(p - a, u), b = dot(p - a, n), h = std::fabs(b);
     const double along = std::clamp(s, 0.0, len), d_seg = std::hypot(s - along, b);
-    if (d_seg < nearest_d) nearest_d = d_seg, nearest = {n, b};
-    if (h <= tiny && s >= -tiny && s <= len + tiny) return {n, 0};  // on the hinge: it stays put
+    const Vec2 foot = a + u * along;
+    if (d_seg < nearest_d) nearest_d = d_seg, nearest = {n, b, foot};
+    if (h <= tiny && s >= -tiny && s <= len + tiny) return {n, 0, p};  // on the hinge: it stays put
     const double w = weight(-s, len - s, h <= tiny ? 0.0 : h);
     sum_normal = sum_normal + n * w;
+    sum_foot = sum_foot + foot * w;
     sum_weight += w;
     sum_distance += w * b;
   }
   const double norm = length(sum_normal);
   // Normals that cancel (a point between the arms of a U-shaped crease): the nearest line.
   if (!(sum_weight > 0) || !(norm > 1e-9 * sum_weight)) return nearest;
-  return {sum_normal * (1 / norm), sum_distance / sum_weight};
+  return {sum_normal * (1 / norm), sum_distance / sum_weight, sum_foot * (1 / sum_weight)};
 }
 
-Vec2 hinge_foot(const std::vector<Vec2>& hinge, Vec2 p) {
-  const HingeFrame f = hinge_frame(hinge, p);
-  return p - f.normal * f.distance;
-}
+Vec2 hinge_foot(const std::vector<Vec2>& hinge, Vec2 p) { return hinge_frame(hinge, p).foot; }
 
-void apply_curved_crease(const std::vector<Vec2>& hinge, double angle, double plane_z, const std::vector<Vec2>& anchor,
+void apply_curved_crease(const std::vector<Vec2>& hinge, double angle, double plane_z, const std::vector<Vec2>& flat,
                          const std::vector<char>& moving, std::vector<Vec3>& positions) {
   const double c = std::cos(angle), sn = std::sin(angle);
   const Vec3 up{0, 0, 1};
-  for (std::size_t i = 0; i < anchor.size(); ++i) {
+  for (std::size_t i = 0; i < flat.size(); ++i) {
     if (!moving[i]) continue;
-    const HingeFrame f = hinge_frame(hinge, anchor[i]);
-    const Vec2 foot = anchor[i] - f.normal * f.distance;
+    const HingeFrame f = hinge_frame(hinge, flat[i]);
+    const Vec2 foot = flat[i] - f.normal * f.distance;
     const Vec3 foot3{foot.x, foot.y, plane_z}, n{f.normal.x, f.normal.y, 0};
     // The vertex turns about the line through foot along n's perpendicular: n toward up.
     const Vec3 offset = positions[i] - foot3;

@@ -26,6 +26,9 @@ namespace orchid {
 struct HingeFrame {
   Vec2 normal;          // unit, in the plane, toward the lifted side
   double distance = 0;  // of the point from its hinge line, along normal
+  // Where on the crease the point hangs from: the segments' nearest points, blended by
+  // the same weights (on the crease for points near it, near it for the rest).
+  Vec2 foot;
 };
 
 // The hinge frame of flat point `p` for the polyline `hinge` (2 or more distinct points,
@@ -35,15 +38,18 @@ struct HingeFrame {
 // collinear ones, the frame is the straight line's.
 HingeFrame hinge_frame(const std::vector<Vec2>& hinge, Vec2 p);
 
-// The foot of `p` on its hinge line (where a later fold carries it from, as a straight
-// fold's vertices hang from the foot on its axis).
+// Where `p` hangs from on the crease (HingeFrame::foot): a later fold carries it from
+// there, as a straight fold's vertices hang from their foot on its axis.
 Vec2 hinge_foot(const std::vector<Vec2>& hinge, Vec2 p);
 
 // Turns each vertex marked `moving` by `angle` radians (positive toward +z) about the
-// hinge line of `anchor[i]` (its flat position, or where an earlier fold hangs it from),
-// the sheet lying at height plane_z; the vertex's offset from its anchor turns with it.
-// Rigidity 1 (a crease is a hinge). All arrays are parallel.
-void apply_curved_crease(const std::vector<Vec2>& hinge, double angle, double plane_z, const std::vector<Vec2>& anchor,
+// hinge line of `flat[i]`, its place on the flat sheet lying at height plane_z, wherever
+// earlier folds have moved it: the turn is the sheet's there, so a child folded before
+// is carried by the same smooth field as the sheet around its hinge. (Turning it about
+// the line of its hang point on the child's axis instead would lever the small changes
+// of that line along the axis out to the child's far edge and squeeze it.) Rigidity 1
+// (a crease is a hinge). All arrays are parallel.
+void apply_curved_crease(const std::vector<Vec2>& hinge, double angle, double plane_z, const std::vector<Vec2>& flat,
                          const std::vector<char>& moving, std::vector<Vec3>& positions);
 
 // The worst |3D edge / flat edge - 1| over `flat`'s edges when the crease alone folds

@@ -74,8 +74,8 @@ bool fold_part(Part& part, const std::vector<ShapingOp>& ops, double plane_z, Pr
   for (const PlannedFold& f : plan->folds) {
     if (f.hinge.empty())
       apply_fold(f.spec, anchors.for_axis(f.axis), f.moving, part.mesh.positions, &part.flat.vertices);
-    else
-      apply_curved_crease(f.hinge, f.spec.angle, plane_z, anchors.for_axis(f.axis), f.moving, part.mesh.positions);
+    else  // each vertex turns about the hinge line of where it lies on the flat sheet
+      apply_curved_crease(f.hinge, f.spec.angle, plane_z, part.flat.vertices, f.moving, part.mesh.positions);
     anchors.folded(f);
     part.folds.push_back(record_of(f, part.flat, unfolded, fold_stretch));
   }

@@ -103,6 +103,39 @@ TEST(ApplyCurvedCrease, OnAStraightHingeIsTheRigidFoldAboutIt) {
   for (std::size_t i = 0; i < curved.size(); ++i) EXPECT_NEAR(length(curved[i] - rigid[i]), 0, 1e-12);
 }
 
+TEST(ApplyCurvedCrease, LeavesPointsOnTheCreaseWhereTheyAre) {
+  const std::vector<Vec2> bent{{0, 0}, {5, 2}, {10, 0}};
+  const std::vector<Vec2> on{{5, 2}, {2.5, 1}, {7.5, 1}, {1, 0.4}};
+  std::vector<Vec3> positions;
+  for (Vec2 p : on) positions.push_back({p.x, p.y, 0.2});
+  const std::vector<Vec3> before = positions;
+  apply_curved_crease(bent, 1.2, 0.2, on, std::vector<char>(on.size(), 1), positions);
+  EXPECT_EQ(positions, before);
+}
+
+TEST(CurvedCrease, NestsWithFoldsWhateverTheOrder) {
+  // A bent crease across the middle lobe, the lobe beyond it folded and the whole right
+  // side: the crease's piece is carried from where it hangs on its curve.
+  const std::string parent = R"({"fold": {"component": "t", "at": [9, 0.5], "angle": 60, "law": "isometric"}})";
+  const std::string child = R"({"fold": {"component": "t", "at": [20, 0], "angle": 60, "law": "isometric"}})";
+  const std::string crease =
+      R"({"crease": {"component": "t", "line": [[8, -6], [9, -2], [10, 0], [9, 2], [8, 6]], "side": [12, 0], "angle": 40}})";
+  const std::string straight =
+      R"({"crease": {"component": "t", "line": [[9, -6], [9, 6]], "side": [12, 0], "angle": 40}})";
+  Problems p1, p2, p3;
+  auto a = test::with_ops(test::kLobes, parent + "," + child + "," + crease, p1);
+  auto b = test::with_ops(test::kLobes, crease + "," + child + "," + parent, p2);
+  auto c = test::with_ops(test::kLobes, parent + "," + child + "," + straight, p3);
+  ASSERT_TRUE(a && b && c);
+  ASSERT_TRUE(is_curved(a->parts[0].creases.at(0)));
+  // No tear: the sheet stretches about as much as with a straight crease there (the
+  // folds' own hinge rows of triangles set the worst).
+  EXPECT_LT(worst_stretch(a->parts[0].flat, a->parts[0].mesh.positions),
+            worst_stretch(c->parts[0].flat, c->parts[0].mesh.positions) + 0.05);
+  for (std::size_t i = 0; i < a->parts[0].mesh.positions.size(); ++i)
+    ASSERT_NEAR(length(a->parts[0].mesh.positions[i] - b->parts[0].mesh.positions[i]), 0, 1e-9);
+}
+
 // The worst stretch of a grid over the lifted side of `hinge`, folded by `angle`.
 double grid_stretch(const std::vector<Vec2>& hinge, Vec2 lo, double size, int cells, double angle) {
   const FlatMesh m = grid(lo, size, cells);
