@@ -98,6 +98,16 @@ differs "the operations file's poses move the parts" "$tmp/posed.glb" "$tmp/unpo
 expect_exit "an operations file folding a part the document copied is bad data" 65 "$orchidc" check "$phal" --ops "$root/tests/data/bad/fold-copied.ops.json"
 grep -q "fold-copied.ops.json:2:[0-9]*: error: component 'petal': 'petal' was copied by an earlier mirror or arrange" "$tmp/err" \
   && ok "the fold of a copied part is placed in the operations file" || bad "ops error: $(cat "$tmp/err")"
+# A curved crease (issue 11): an operations file bends the petal's tip along an arc; one
+# whose line crosses itself is refused at the line, with the reason.
+petal=$root/samples/folded/curved-crease.json
+cat >"$tmp/loop.ops.json" <<'JSON'
+{"format": "orchid-ops/1", "operations": [
+  {"crease": {"component": "petal", "line": [[-14, 20], [14, 30], [14, 22], [-14, 32]], "side": [0, 38], "angle": 30}}]}
+JSON
+expect_exit "a crease whose line crosses itself is bad data" 65 "$orchidc" check "$petal" --ops "$tmp/loop.ops.json"
+grep -q "loop.ops.json:2:[0-9]*: error: component 'petal': the crease crosses itself (its segments 1 and 3 meet)" "$tmp/err" \
+  && ok "the self-crossing crease is placed at its line" || bad "crease error: $(cat "$tmp/err")"
 
 expect_exit "schema succeeds" 0 "$orchidc" schema
 python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); assert "orchid/1" in json.dumps(s)' "$tmp/out" && ok "schema is JSON about orchid/1" || bad "schema is not JSON"
