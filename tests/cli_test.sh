@@ -114,6 +114,16 @@ PY
 expect_exit "a default fold picked on the side that stays is bad data" 65 "$orchidc" check "$oval" --ops "$root/tests/data/default/oval-stays.ops.json"
 grep -q "oval-stays.ops.json:2:[0-9]*: error: component 'oval': \"at\" (-5, 0) is on the side of the default fold axis that stays" "$tmp/err" \
   && ok "the default fold on the staying side is placed at its \"at\"" || bad "default error: $(cat "$tmp/err")"
+# A curved crease (issue 11): an operations file bends the petal's tip along an arc; one
+# whose line crosses itself is refused at the line, with the reason.
+petal=$root/samples/folded/curved-crease.json
+cat >"$tmp/loop.ops.json" <<'JSON'
+{"format": "orchid-ops/1", "operations": [
+  {"crease": {"component": "petal", "line": [[-14, 20], [14, 30], [14, 22], [-14, 32]], "side": [0, 38], "angle": 30}}]}
+JSON
+expect_exit "a crease whose line crosses itself is bad data" 65 "$orchidc" check "$petal" --ops "$tmp/loop.ops.json"
+grep -q "loop.ops.json:2:[0-9]*: error: component 'petal': the crease crosses itself (its segments 1 and 3 meet)" "$tmp/err" \
+  && ok "the self-crossing crease is placed at its line" || bad "crease error: $(cat "$tmp/err")"
 
 expect_exit "schema succeeds" 0 "$orchidc" schema
 python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); assert "orchid/1" in json.dumps(s)' "$tmp/out" && ok "schema is JSON about orchid/1" || bad "schema is not JSON"

@@ -171,12 +171,26 @@ void Cutter::divide(Piece& piece) {
   }
 }
 
+// The polyline without the points that lie on the line through their neighbours (within
+// a billionth of its length): a straight line drawn in several pieces is one hinge, meshed
+// as the same line drawn with two points is.
+std::vector<Vec2> without_collinear(const std::vector<Vec2>& line) {
+  if (line.size() < 3) return line;
+  std::vector<Vec2> kept{line.front()};
+  for (std::size_t i = 1; i + 1 < line.size(); ++i) {
+    const Vec2 a = kept.back(), p = line[i], b = line[i + 1];
+    if (std::fabs(cross(b - a, p - a)) > 1e-9 * dot(b - a, b - a) || dot(p - a, b - p) <= 0) kept.push_back(p);
+  }
+  kept.push_back(line.back());
+  return kept;
+}
+
 }  // namespace
 
 HingeCut cut_hinges(const std::vector<Vec2>& ring, const std::vector<std::vector<Vec2>>& hinges, double spacing) {
   if (ring.size() < 3 || !(spacing > 0)) return {};
   Cutter cutter(ring, spacing);
-  for (const std::vector<Vec2>& line : hinges) cutter.add_hinge(line);
+  for (const std::vector<Vec2>& line : hinges) cutter.add_hinge(without_collinear(line));
   return cutter.finish();
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <variant>
 
+#include "sculpt/hinge_flood.h"
 #include "sculpt/mesh_flood.h"
 
 namespace orchid {
@@ -75,9 +76,19 @@ int depth_of(const std::vector<FoldableArea>& areas, std::size_t index, std::siz
   return depth;
 }
 
-// The fold of sites.areas[area_index] that `shaping` asks for.
+// A curved crease's hinge with its lifted piece on its left: the pieces follow the ring
+// (counter-clockwise), so piece 1 lies left of the hinge in the line's order, piece 0 right.
+std::vector<Vec2> lifted_on_left(const Crease& crease) {
+  std::vector<Vec2> hinge = crease_hinge(crease);
+  if (crease.lifted == 0) std::reverse(hinge.begin(), hinge.end());
+  return hinge;
+}
+
+// The fold of sites.areas[area_index] that `shaping` asks for (`crease`: the crease it
+// lifts a piece of, if it is one).
 std::optional<PlannedFold> plan_fold(const ShapingOp& shaping, int area_index, const FoldSites& sites, const Part& part,
-                                     const VertexNeighbours& next, double plane_z, Problems& problems) {
+                                     const VertexNeighbours& next, double plane_z, const Crease* crease,
+                                     Problems& problems) {
   const Operation& op = *shaping.op;
   const FoldableArea& area = sites.areas[static_cast<std::size_t>(area_index)];
   const FoldAxis& axis = sites.axes[static_cast<std::size_t>(area.axis)];
@@ -87,7 +98,12 @@ std::optional<PlannedFold> plan_fold(const ShapingOp& shaping, int area_index, c
   f.area = area_index;
   f.axis = area.axis;
   f.spec = spec_about(axis, area_perimeter(part.analysis, area), plane_z, op);
-  f.moving = vertices_in(part.flat, next, area, axis.from, axis.to);
+  if (crease && is_curved(*crease)) {  // it turns about its curve, not about the chord
+    f.hinge = lifted_on_left(*crease);
+    f.moving = vertices_off_hinge(part.flat, next, area, f.hinge);
+  } else {
+    f.moving = vertices_in(part.flat, next, area, axis.from, axis.to);
+  }
   const std::optional<double> angle = fold_angle(op, f.spec, f.moving, part.flat, problems);
   if (!angle) return std::nullopt;
   f.spec.angle = *angle;
@@ -108,7 +124,12 @@ std::optional<FoldPlan> plan_folds(const FoldTargets& targets, const std::vector
     // Each operation's problems in turn, those of its target first.
     for (const Problem& p : targets.problems[i].list()) problems.add(p);
     std::optional<PlannedFold> f;
-    if (targets.areas[i]) f = plan_fold(ops[i], *targets.areas[i], targets.sites, part, next, plane_z, problems);
+    if (targets.areas[i]) {
+      // A crease's axis is numbered after the analysis's, one for each crease in turn.
+      const auto axis = static_cast<std::size_t>(targets.sites.areas[static_cast<std::size_t>(*targets.areas[i])].axis);
+      const Crease* crease = axis >= targets.analysis_axes ? &targets.creases[axis - targets.analysis_axes] : nullptr;
+      f = plan_fold(ops[i], *targets.areas[i], targets.sites, part, next, plane_z, crease, problems);
+    }
     if (!f) {
       ok = false;
       continue;
