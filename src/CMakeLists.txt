@@ -74,7 +74,7 @@ orchid_stage(cutout SOURCES
   cutout/fallback_axes.cpp
   cutout/foldable_areas.cpp
   cutout/fold_analysis.cpp
-  DEPENDS geometry cgal)
+  DEPENDS base geometry cgal)
 
 orchid_stage(surface SOURCES
   surface/bspline.cpp

@@ -63,5 +63,20 @@ oiiotool --pattern constant:color=0.5,0.5,0.5 4097x4097 3 -d uint8 -o "$tmp/big.
 refused "a PNG over the pixel budget" 65 "more than the limit of 16777216 pixels" "$orchidc" compare "$tmp/big.png" "$tmp/big.png"
 oiiotool --pattern constant:color=0.5,0.5,0.5 2000x2000 3 -d uint8 -o "$tmp/big.tif" && cp "$tmp/big.tif" "$tmp/tiff.png"
 expect_exit "a TIFF named .png within the limits is still compared" 0 timeout 60 "$orchidc" compare "$tmp/tiff.png" "$tmp/tiff.png"
+# Hinges (issue 11): creases of 256-point zigzags, crossing one another thousands of
+# times, would cost minutes to cut into the mesh; past the part's hinge budget they are
+# refused before any mesh is made.
+python3 - "$tmp/zigzag.ops.json" <<'PY'
+import json, sys
+ops = []
+for k in range(200):
+    y = -5 + k * 0.05
+    line = [[-25, y]] + [[round(-15 + 30 * i / 253, 3), round(y + (0.6 if i % 2 else -0.6), 3)] for i in range(254)] + [[25, y]]
+    ops.append({"crease": {"component": "oval", "line": line, "side": [0, 7.9], "angle": 1}})
+json.dump({"format": "orchid-ops/1", "operations": ops}, open(sys.argv[1], "w"), separators=(",", ":"))
+PY
+refused "creases of too many hinge segments" 65 "hinge segments so far, more than the budget of 2048 for one part" \
+  "$orchidc" build "$root/samples/cutouts/oval.json" --ops "$tmp/zigzag.ops.json" -o "$tmp/zigzag.glb"
+[ -e "$tmp/zigzag.glb" ] && bad "a refused build left its output" || ok "the refused build left no output"
 
 finish

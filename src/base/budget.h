@@ -34,6 +34,14 @@ inline constexpr double kDefaultOutlinePoints = 1024;
 // this many triangles whatever its strokes. A profile labellum's grid follows its
 // ripple count (surface/labellum.h, labellum_triangles: 1770 to 130560 triangles).
 inline constexpr double kFixedSurfaceTriangles = 2000;
+// The lines one part's folds and creases turn about become rows of its mesh's edges
+// (cutout/hinge_cut.h), cut where they cross one another: each fold is one segment and
+// a crease its line's, at most this many a part (8 curved creases of the most points).
+inline constexpr std::size_t kPartHingeSegments = 2048;
+// Past this many crossings of hinges with one another the part is meshed without its
+// hinges as edges (as when the triangulation refuses them), so that the cost stays
+// bounded: a fold then stretches the row of triangles across its hinge.
+inline constexpr std::size_t kPartHingeCrossings = 4096;
 
 // --- one whole command (the document, every --ops file, every file they name) ---
 inline constexpr std::size_t kCommandBytes = 4u << 20;       // 4 MiB, all input files together

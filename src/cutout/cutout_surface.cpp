@@ -15,7 +15,7 @@ FlatMesh build_cutout_surface(const std::vector<Vec2>& ring, double spacing,
   const double clearance = 0.5 * spacing;
   if (!hinges.empty()) {
     const HingeCut cut = cut_hinges(ring, hinges, spacing);
-    if (!cut.segments.empty()) {
+    if (!cut.segments.empty() && !cut.too_many_crossings) {
       HingedSheet sheet;
       sheet.points = ring;
       sheet.points.insert(sheet.points.end(), cut.points.begin(), cut.points.end());
@@ -25,8 +25,8 @@ FlatMesh build_cutout_surface(const std::vector<Vec2>& ring, double spacing,
       sheet.outline = outline_loop(ring, cut);
       sheet.hinges = cut.segments;
       if (std::optional<FlatMesh> mesh = triangulate_with_hinges(sheet)) return std::move(*mesh);
-      // Hinges the triangulation cannot take (they overlap along a stretch): the sheet
-      // without them, as before hinges were edges.
+      // Hinges the triangulation cannot take (they overlap along a stretch), or that cross
+      // too often (base/budget.h): the sheet without them, as before hinges were edges.
     }
   }
   return triangulate_ring(ring, interior_lattice(ring, spacing, clearance));

@@ -40,8 +40,9 @@ bool crossing(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double& t, double& u) {
 
 class Cutter {
  public:
-  Cutter(const std::vector<Vec2>& ring, double spacing)
-      : ring_(ring), n_(static_cast<std::uint32_t>(ring.size())), spacing_(spacing), snap_(1e-6 * spacing) {}
+  Cutter(const std::vector<Vec2>& ring, double spacing, std::size_t max_crossings)
+      : ring_(ring), n_(static_cast<std::uint32_t>(ring.size())), spacing_(spacing), snap_(1e-6 * spacing),
+        crossings_left_(max_crossings) {}
 
   void add_hinge(const std::vector<Vec2>& line) {
     for (std::size_t k = 0; k + 1 < line.size(); ++k)
@@ -50,6 +51,7 @@ class Cutter {
 
   HingeCut finish() {
     cut_crossings();
+    if (cut_.too_many_crossings) return std::move(cut_);
     for (Piece& piece : pieces_) divide(piece);
     return std::move(cut_);
   }
@@ -78,6 +80,7 @@ class Cutter {
   const std::vector<Vec2>& ring_;
   std::uint32_t n_;
   double spacing_, snap_;
+  std::size_t crossings_left_;
   HingeCut cut_;
   std::vector<Piece> pieces_;
   std::map<std::pair<double, double>, std::uint32_t> known_;  // new points by position
@@ -144,6 +147,10 @@ void Cutter::cut_crossings() {
       const Vec2 at = x.a + (x.b - x.a) * t;
       const bool near_end = std::min({distance(at, x.a), distance(at, x.b), distance(at, y.a), distance(at, y.b)}) <= snap_;
       if (t <= 0 || t >= 1 || u <= 0 || u >= 1 || near_end) continue;
+      if (crossings_left_-- == 0) {
+        cut_.too_many_crossings = true;
+        return;
+      }
       const std::uint32_t w = new_point(at, HingeCut::kInside);
       x.cuts.push_back({t, w});
       y.cuts.push_back({u, w});
@@ -187,9 +194,10 @@ std::vector<Vec2> without_collinear(const std::vector<Vec2>& line) {
 
 }  // namespace
 
-HingeCut cut_hinges(const std::vector<Vec2>& ring, const std::vector<std::vector<Vec2>>& hinges, double spacing) {
+HingeCut cut_hinges(const std::vector<Vec2>& ring, const std::vector<std::vector<Vec2>>& hinges, double spacing,
+                    std::size_t max_crossings) {
   if (ring.size() < 3 || !(spacing > 0)) return {};
-  Cutter cutter(ring, spacing);
+  Cutter cutter(ring, spacing, max_crossings);
   for (const std::vector<Vec2>& line : hinges) cutter.add_hinge(without_collinear(line));
   return cutter.finish();
 }

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "base/budget.h"
 #include "geometry/segment_grid.h"
 #include "geometry/vec.h"
 
@@ -21,6 +22,9 @@ struct HingeCut {
   std::vector<std::uint32_t> on_edge;                 // per point: the ring edge it lies on, or kInside
   std::vector<std::array<std::uint32_t, 2>> segments;  // the hinges' edges, vertex indices (ring or n + k)
   std::vector<Segment> pieces;                        // the hinges' stretches inside the part, undivided
+  // More than `max_crossings` crossings of hinges with one another: the cut stopped
+  // there, and the part is meshed without hinges (cutout/cutout_surface.h).
+  bool too_many_crossings = false;
 };
 
 // `ring` is a prepared outline (counter-clockwise, simple) whose edges are about `spacing`
@@ -32,7 +36,8 @@ struct HingeCut {
 // are cut where hinges cross or touch, then divided into equal steps of about `spacing`.
 // Stretches along a ring edge are left out (the outline is an edge there already).
 // O(ring size x (hinge segments + stretches)) plus O(stretches^2) for the crossings.
-HingeCut cut_hinges(const std::vector<Vec2>& ring, const std::vector<std::vector<Vec2>>& hinges, double spacing);
+HingeCut cut_hinges(const std::vector<Vec2>& ring, const std::vector<std::vector<Vec2>>& hinges, double spacing,
+                    std::size_t max_crossings = budget::kPartHingeCrossings);
 
 // The outline as a loop of vertex indices: the ring's in order, each edge's new points of
 // `cut` spliced in along it.

@@ -41,7 +41,10 @@ std::optional<Part> build_cutout_part(const Document& doc, const Component& c, c
   part.analysis = analyze_folds(outline->ring, doc.head);
   // The folds' hinges first, so that the mesh has them as edges (sculpture paper 6.4, 9).
   const FoldTargets targets = pick_fold_targets(ops, part);
-  part.flat = build_cutout_surface(outline->ring, outline->spacing, hinge_lines(targets));
+  // (When an operation has no target the part is not folded: fold_part says why, and
+  // the mesh need not pay for the hinges of the others.)
+  part.flat = build_cutout_surface(outline->ring, outline->spacing,
+                                   targets.all_found() ? hinge_lines(targets) : std::vector<std::vector<Vec2>>{});
   part.mesh = lay_flat(part.flat, plane_z);
   if (!fold_part(part, targets, ops, plane_z, problems, limits.fold_stretch)) return std::nullopt;
   // A hinge turned through more than this shows as a crease, not a shading band.

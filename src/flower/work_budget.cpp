@@ -3,7 +3,10 @@
 
 #include <cmath>
 #include <map>
+#include <string>
+#include <variant>
 
+#include "base/quote.h"
 #include "cutout/lattice.h"
 #include "flower/part_limits.h"
 #include "geometry/polyline.h"
@@ -50,6 +53,29 @@ bool refuse(const Document& doc, const Tally& t, const char* what, double budget
   return false;
 }
 
+// Whether each part's folds and creases keep within the hinge segments one part may
+// have (base/budget.h): a fold is one, a crease its line's; refused at the operation
+// that goes past it.
+bool within_hinge_budget(const PartNames& names, const std::vector<const Operation*>& all, Problems& problems) {
+  std::map<std::string, std::size_t> segments;  // by the part's origin
+  for (const Operation* op : all) {
+    const auto part = names.index.find(op->component);
+    if (!op->shapes() || part == names.index.end()) continue;
+    const CreaseOp* crease = std::get_if<CreaseOp>(&op->action);
+    const std::size_t n = crease && crease->line.size() > 1 ? crease->line.size() - 1 : 1;
+    std::size_t& sum = segments[names.parts[part->second].second.source];
+    sum += n;
+    if (sum > budget::kPartHingeSegments) {
+      op->problem(problems, op->offset,
+                  "the folds and creases of " + quoted_input(op->component) + " turn about " + std::to_string(sum) +
+                      " hinge segments so far, more than the budget of " +
+                      std::to_string(budget::kPartHingeSegments) + " for one part (a fold is one, a crease its line's)");
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 bool within_work_budget(const Document& doc, const PartNames& names, const std::vector<const Operation*>& all,
@@ -62,6 +88,7 @@ bool within_work_budget(const Document& doc, const PartNames& names, const std::
                      " for one command");
     return false;
   }
+  if (!within_hinge_budget(names, all, problems)) return false;
   bool parts_ok = true;  // each part's own limits first, their messages placed at its detail
   for (const Component& c : doc.components)
     if ((c.surface == SurfaceKind::Cutout || c.surface == SurfaceKind::Inflated) && c.outline.points.size() >= 3)

@@ -75,5 +75,14 @@ TEST(HingeCut, KeepsOnlyTheStretchesInsideAConcavePart) {
   EXPECT_TRUE(cut_hinges(ring, {{{4, 5}, {6, 8}}}, 0.5).segments.empty());  // in the gap between the arms
 }
 
+TEST(HingeCut, StopsPastItsBudgetOfCrossingsSoThePartIsMeshedWithoutHinges) {
+  const auto ring = prepared(test::rectangle(20, 10), 0.5);
+  // Three lines crossing one another at three places.
+  const std::vector<std::vector<Vec2>> lines{{{2, -1}, {18, 11}}, {{2, 11}, {18, -1}}, {{-1, 4}, {21, 6}}};
+  EXPECT_FALSE(cut_hinges(ring, lines, 0.5).too_many_crossings);
+  EXPECT_FALSE(cut_hinges(ring, lines, 0.5, 3).too_many_crossings);
+  EXPECT_TRUE(cut_hinges(ring, lines, 0.5, 2).too_many_crossings);
+}
+
 }  // namespace
 }  // namespace orchid

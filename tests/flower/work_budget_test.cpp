@@ -104,5 +104,28 @@ TEST(WorkBudget, GivesANearCollinearSliverAtMostTheDefaultPointsAndBuildsIt) {
   EXPECT_LE(flower->parts[0].mesh.positions.size(), 1100u);
 }
 
+// A 20 mm square creased `creases` times across, each line of 256 points on a straight
+// line (so each is cheap to build, yet counts its 255 segments).
+std::string creased_square(int creases) {
+  std::string s = R"({"format": "orchid/1", "components": [{"id": "sq", "kind": "cutout", "detail": 1,)"
+                  R"( "outline": [[0, 0], [20, 0], [20, 20], [0, 20]]}], "operations": [)";
+  for (int k = 0; k < creases; ++k) {
+    const std::string y = std::to_string(1 + 2 * k);
+    s += std::string(k ? ", " : "") + R"({"crease": {"component": "sq", "side": [10, 19.5], "angle": 5, "line": [)";
+    for (int i = 0; i < 256; ++i) s += std::string(i ? ", " : "") + "[" + std::to_string(-1 + 22.0 * i / 255) + ", " + y + "]";
+    s += "]}}";
+  }
+  return s + "]}";
+}
+
+TEST(WorkBudget, RefusesMoreHingeSegmentsThanOnePartMayHaveAtTheOperationPastIt) {
+  const Problem p = only(creased_square(9));  // 9 x 255 segments, past 2048 at the ninth
+  EXPECT_NE(p.message.find("turn about 2295 hinge segments so far, more than the budget of 2048 for one part"),
+            std::string::npos)
+      << p.message;
+  Problems fewer;
+  EXPECT_TRUE(test::build(creased_square(8), fewer)) << (fewer.size() ? fewer.list()[0].message : "");
+}
+
 }  // namespace
 }  // namespace orchid
