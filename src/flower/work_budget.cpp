@@ -1,6 +1,7 @@
 // Up-front estimates of a flower's work against the command's budget.
 #include "flower/work_budget.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -76,6 +77,37 @@ bool within_hinge_budget(const PartNames& names, const std::vector<const Operati
   return true;
 }
 
+// The length of segment ab inside `box` (Liang and Barsky's clipping).
+double length_within(const Box2& box, Vec2 a, Vec2 b) {
+  const Vec2 d = b - a;
+  double t0 = 0, t1 = 1;
+  const double p[4] = {-d.x, d.x, -d.y, d.y}, q[4] = {a.x - box.lo.x, box.hi.x - a.x, a.y - box.lo.y, box.hi.y - a.y};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0) {
+      if (q[k] < 0) return 0;
+      continue;
+    }
+    const double t = q[k] / p[k];
+    if (p[k] < 0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+  }
+  return t1 > t0 ? (t1 - t0) * length(d) : 0;
+}
+
+// The triangles a cutout's creases add to its mesh: their hinges are rows of edges about
+// a spacing long (cutout/hinge_cut.h), each point two more triangles; a crease's length
+// is counted within the outline's bounds. (A fold's axis is a chord of the part, whose
+// points the lattice gives up.)
+double hinge_triangles(const Component& c, const CreaseOp& crease) {
+  const double spacing = outline_spacing(c);
+  if (c.surface != SurfaceKind::Cutout || !(spacing > 0) || !std::isfinite(spacing)) return 0;
+  Box2 box;
+  for (Vec2 p : c.outline.points) box.add(p);
+  double along = 0;
+  for (std::size_t k = 0; k + 1 < crease.line.size(); ++k) along += length_within(box, crease.line[k], crease.line[k + 1]);
+  return 2 * along / spacing;
+}
+
 }  // namespace
 
 bool within_work_budget(const Document& doc, const PartNames& names, const std::vector<const Operation*>& all,
@@ -97,6 +129,13 @@ bool within_work_budget(const Document& doc, const PartNames& names, const std::
   std::map<std::string, const Component*> by_id;
   std::map<std::string, WorkEstimate> work;
   for (const Component& c : doc.components) by_id[c.id] = &c, work[c.id] = estimate_work(c);
+  for (const Operation* op : all) {  // the hinges' points come before any operation moves them
+    const auto part = names.index.find(op->component);
+    const CreaseOp* crease = std::get_if<CreaseOp>(&op->action);
+    if (!crease || part == names.index.end()) continue;
+    const std::string& source = names.parts[part->second].second.source;
+    work[source].triangles += hinge_triangles(*by_id[source], *crease);
+  }
   std::map<std::string, double> share;  // the triangles each component costs, its copies' and operations' too
   for (const auto& [id, origin] : names.parts)  // every part and copy is built, and written
     share[origin.source] += work[origin.source].triangles;

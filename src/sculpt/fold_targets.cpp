@@ -76,6 +76,13 @@ std::vector<std::vector<Vec2>> hinge_lines(const FoldTargets& targets) {
       lines.push_back({targets.sites.axes[axis].from, targets.sites.axes[axis].to});
     else
       lines.push_back(crease_hinge(targets.creases[axis - targets.analysis_axes]));
+    // The same line twice (a side creased twice, either way round) is one hinge: as two
+    // overlapping constraints the triangulation would refuse them both.
+    std::vector<Vec2> reversed(lines.back().rbegin(), lines.back().rend());
+    if (std::find_if(lines.begin(), lines.end() - 1, [&](const std::vector<Vec2>& l) {
+          return l == lines.back() || l == reversed;
+        }) != lines.end() - 1)
+      lines.pop_back();
   }
   return lines;
 }

@@ -97,5 +97,17 @@ TEST(CutoutHinges, TheRingKeepsItsNumberingWhenACreaseSplitsItsEdges) {
   EXPECT_EQ(on_long_edges, 2);
 }
 
+TEST(CutoutHinges, TheSameLineCreasedTwiceIsOneHingeAndDoesNotStretch) {
+  // As two overlapping constraints the triangulation refused both, and the part lost
+  // every hinge: 0.29 for each crease.
+  std::optional<Flower> f;
+  const std::string crease = R"({"crease": {"component": "c", "line": [[5, -1], [5, 11]], "side": [2, 5], "angle": 45}})";
+  const std::string back = R"({"crease": {"component": "c", "line": [[5, 11], [5, -1]], "side": [2, 5], "angle": 45}})";
+  const Part& part = built(card(crease + ", " + back), f);
+  ASSERT_EQ(part.folds.size(), 2u);
+  for (const FoldRecord& r : part.folds) EXPECT_LT(r.stretch_linear, 1e-3);
+  EXPECT_LT(final_stretch(part), 1e-3);
+}
+
 }  // namespace
 }  // namespace orchid

@@ -127,5 +127,22 @@ TEST(WorkBudget, RefusesMoreHingeSegmentsThanOnePartMayHaveAtTheOperationPastIt)
   EXPECT_TRUE(test::build(creased_square(8), fewer)) << (fewer.size() ? fewer.list()[0].message : "");
 }
 
+TEST(WorkBudget, CountsTheTrianglesALongCreaseAddsToItsPart) {
+  // One crease zigzagging along a 10 m strip in 100 lanes: 100 x 10 m of hinge at a
+  // spacing of about 1 mm, 2e6 more triangles, though only 200 segments.
+  std::string line = "[[-1, 0.02]";
+  for (int k = 1; k < 100; ++k) {
+    const std::string y = std::to_string(0.02 + 0.048 * k), far = k % 2 ? "9999" : "1";
+    line += ", [" + std::string(k % 2 ? "9999" : "1") + ", " + std::to_string(0.02 + 0.048 * (k - 1)) + "], [" + far +
+            ", " + y + "]";
+  }
+  line += ", [10001, 4.9]]";
+  const std::string doc = R"({"format": "orchid/1", "components": [{"id": "s", "kind": "cutout", "detail": 1,)"
+                          R"( "snap": false, "outline": [[0, 0], [10000, 0], [10000, 5], [0, 5]]}], "operations": [)"
+                          R"({"crease": {"component": "s", "side": [5000, 4.99], "angle": 5, "line": )" + line + "}}]}";
+  const Problem p = only(doc);
+  EXPECT_NE(p.message.find("triangles, more than the budget of 1e+06 for one command"), std::string::npos) << p.message;
+}
+
 }  // namespace
 }  // namespace orchid
