@@ -56,6 +56,12 @@ orchid_stage(document SOURCES
   document/read_operation.cpp
   document/read_document.cpp
   document/schema.cpp
+  document/svg_scanner.cpp
+  document/svg_arc.cpp
+  document/svg_flatten.cpp
+  document/svg_path.cpp
+  document/svg_transform.cpp
+  document/svg_length.cpp
   ${ORCHID_GENERATED}/schema/schema_text.inc
   DEPENDS base geometry)
 target_include_directories(orchid_document PRIVATE ${ORCHID_GENERATED}/schema)  # schema_text.inc
