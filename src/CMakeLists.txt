@@ -62,10 +62,23 @@ orchid_stage(document SOURCES
   document/svg_path.cpp
   document/svg_transform.cpp
   document/svg_length.cpp
+  document/component_rules.cpp
+  document/xml_attributes.cpp
+  document/svg_tree.cpp
+  document/svg_units.cpp
+  document/svg_style.cpp
+  document/svg_shapes.cpp
+  document/svg_orchid_attributes.cpp
+  document/svg_walk.cpp
+  document/svg_component.cpp
+  document/svg_metadata_ops.cpp
+  document/read_svg.cpp
   ${ORCHID_GENERATED}/schema/schema_text.inc
   DEPENDS base geometry)
 target_include_directories(orchid_document PRIVATE ${ORCHID_GENERATED}/schema)  # schema_text.inc
 target_link_libraries(orchid_document PRIVATE nlohmann_json::nlohmann_json)  # json_tree.cpp only
+find_package(pugixml REQUIRED)
+target_link_libraries(orchid_document PRIVATE pugixml::static)  # svg_tree.cpp only; static, so no start-up cost
 
 orchid_stage(preprocess SOURCES preprocess/outline.cpp DEPENDS geometry cgal)
 

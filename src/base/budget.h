@@ -22,6 +22,11 @@ inline constexpr std::size_t kJsonDepth = 64;                // nesting of array
 inline constexpr std::size_t kJsonValues = 250'000;          // numbers, strings, arrays... in one file
 inline constexpr std::size_t kStrokePoints = 50'000;         // points of one stroke, as read
 inline constexpr std::size_t kComponents = 256;              // components of one document
+// An SVG drawing (document/read_svg.h): its elements, their nesting, and the points its
+// strokes are flattened into, all strokes together (one stroke keeps to kStrokePoints).
+inline constexpr std::size_t kSvgElements = 100'000;
+inline constexpr std::size_t kSvgDepth = 256;
+inline constexpr std::size_t kSvgPoints = 250'000;
 
 // --- one part (a component, before copies) ---
 // (Looser than the command's budget, which bounds a part too; kept for their messages.)

@@ -22,4 +22,10 @@ std::string document_name_problem(std::string_view name) {
   return "";
 }
 
+std::string name_from_path(const std::string& path) {
+  std::string stem = path.substr(path.find_last_of('/') + 1);
+  stem = stem.substr(0, stem.find('.'));
+  return stem.empty() ? "orchid" : stem;
+}
+
 }  // namespace orchid

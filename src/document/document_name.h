@@ -11,4 +11,8 @@ namespace orchid {
 // What is wrong with `name`, with the byte it is at, or "" when nothing is.
 std::string document_name_problem(std::string_view name);
 
+// The name of a document that gives none: its file's stem ("dir/mitten.json" -> "mitten"),
+// or "orchid".
+std::string name_from_path(const std::string& path);
+
 }  // namespace orchid

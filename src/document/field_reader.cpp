@@ -7,13 +7,10 @@
 #include <cstdio>
 
 #include "base/quote.h"
-#include "document/component.h"
-#include "document/format_limits.h"
+#include "document/component_rules.h"
 
 namespace orchid {
 namespace {
-
-constexpr double kMaxCoordinateMetres = 1000.0;
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -41,10 +38,7 @@ std::string quoted_list(const std::vector<std::string>& names) {
 FieldReader::FieldReader(std::shared_ptr<const SourceFile> source, Problems& problems, ReadLimits limits)
     : shared_(std::move(source)), problems_(problems), limits_(limits) {}
 
-void FieldReader::set_units(Units units) {
-  metres_per_unit_ = metres_per_unit(units);
-  units_name_ = units_name(units);
-}
+void FieldReader::set_units(Units units) { units_ = units; }
 
 void FieldReader::error(std::size_t offset, std::string message) {
   problems_.at(*shared_, offset, component_, std::move(message));
@@ -67,11 +61,9 @@ std::optional<double> FieldReader::number(const JsonValue& v, const std::string&
 
 std::optional<double> FieldReader::coordinate(const JsonValue& v, const std::string& what) {
   auto x = number(v, what);
-  if (x && std::fabs(*x) * metres_per_unit_ > kMaxCoordinateMetres) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, " is %g, too far from the origin (at most %g %s)", *x,
-                  kMaxCoordinateMetres / metres_per_unit_, units_name_);
-    error(v.offset, what + buf);
+  if (!x) return x;
+  if (auto problem = coordinate_problem(what, *x, units_); !problem.empty()) {
+    error(v.offset, problem);
     return std::nullopt;
   }
   return x;
@@ -115,15 +107,14 @@ std::optional<Stroke> FieldReader::stroke(const JsonValue& v, const std::string&
 std::optional<Color> FieldReader::color(const JsonValue& v) {
   if (!expect(v, JsonValue::Type::String, "\"color\"")) return std::nullopt;
   auto c = color_from_hex(v.string);
-  if (!c) error(v.offset, "\"color\" must be \"#rrggbb\" or \"#rgb\", not " + quoted_input(v.string, '"'));
+  if (!c) error(v.offset, color_problem("\"color\"", v.string));
   return c;
 }
 
 std::optional<std::string> FieldReader::component_id(const JsonValue& v, const std::string& what) {
   if (!expect(v, JsonValue::Type::String, what)) return std::nullopt;
-  if (!is_component_id(v.string)) {
-    error(v.offset, what + " must be 1 to " + std::to_string(format::kMaxIdChars) +
-                        " letters, digits, '_' or '-', not " + quoted_input(v.string, '"'));
+  if (auto problem = component_id_problem(what, v.string); !problem.empty()) {
+    error(v.offset, problem);
     return std::nullopt;
   }
   return v.string;

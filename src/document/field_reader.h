@@ -60,8 +60,7 @@ class FieldReader {
   Problems& problems_;
   ReadLimits limits_;
   std::string component_;
-  double metres_per_unit_ = 0.001;
-  const char* units_name_ = "mm";
+  Units units_ = Units::Millimetres;
 };
 
 // The keys of one object: take() each known one, then finish() reports the rest as

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "base/quote.h"
+#include "document/component_rules.h"
 #include "document/format_limits.h"
 
 namespace orchid {
@@ -33,18 +34,11 @@ bool read_kind(FieldReader& r, ObjectKeys& keys, const JsonValue& v, Component& 
     return false;
   }
   if (!r.expect(*kind, JsonValue::Type::String, "\"kind\"")) return false;
-  const std::vector<std::pair<std::string, ComponentKind>> kinds = {{"sepal", ComponentKind::Sepal},
-                                                                    {"petal", ComponentKind::Petal},
-                                                                    {"labellum", ComponentKind::Labellum},
-                                                                    {"column", ComponentKind::Column},
-                                                                    {"cutout", ComponentKind::Cutout}};
-  for (const auto& [name, k] : kinds)
-    if (kind->string == name) {
-      c.kind = k;
-      return true;
-    }
-  r.error(kind->offset, "unknown kind " + quoted_input(kind->string, '"') +
-                            " (expected \"sepal\", \"petal\", \"labellum\", \"column\" or \"cutout\")");
+  if (auto k = kind_from_name(kind->string)) {
+    c.kind = *k;
+    return true;
+  }
+  r.error(kind->offset, unknown_kind_problem(kind->string));
   return false;
 }
 
@@ -54,19 +48,20 @@ bool read_three_strokes(FieldReader& r, ObjectKeys& keys, const JsonValue& v, bo
   const char* names[3] = {"axis", "left", "right"};
   const JsonValue* three[3] = {keys.take(names[0]), keys.take(names[1]), keys.take(names[2])};
   if (!three[0] && !three[1] && !three[2]) return false;
-  if (kind_ok && c.kind != ComponentKind::Sepal && c.kind != ComponentKind::Petal)
-    r.error(v.offset,
-            "\"axis\", \"left\" and \"right\" make sepals and petals, not a " + std::string(kind_name(c.kind)));
+  if (kind_ok) {
+    if (auto problem = three_strokes_kind_problem("\"axis\", \"left\" and \"right\"", c.kind); !problem.empty())
+      r.error(v.offset, problem);
+  }
   Stroke* strokes[3] = {&c.axis, &c.left, &c.right};
   for (int i = 0; i < 3; ++i) {
     if (!three[i]) {
-      r.error(v.offset, std::string("a three-stroke part needs \"") + names[i] + "\" too");
+      r.error(v.offset, three_stroke_missing_problem(std::string("\"") + names[i] + "\""));
       continue;
     }
     if (auto st = r.stroke(*three[i], names[i])) {
-      if (st->points.size() < format::kMinThreeStrokePoints)
-        r.error(three[i]->offset, std::string("\"") + names[i] + "\" needs at least " +
-                                      std::to_string(format::kMinThreeStrokePoints) + " points");
+      if (auto problem = three_stroke_points_problem(std::string("\"") + names[i] + "\"", st->points.size());
+          !problem.empty())
+        r.error(three[i]->offset, problem);
       *strokes[i] = std::move(*st);
     }
   }
@@ -137,18 +132,17 @@ void read_ripple(FieldReader& r, const JsonValue& ripple, Component& c) {
   ObjectKeys rk(r, ripple, "a ripple", {"height", "count"});
   if (const JsonValue* h = rk.take("height"))
     if (auto x = r.number(*h, "\"height\"")) {
-      if (*x >= 0)
+      if (auto problem = ripple_height_problem("a ripple's \"height\"", *x); problem.empty())
         c.ripple_height = *x;
       else
-        r.error(h->offset, "a ripple's \"height\" is not negative");
+        r.error(h->offset, problem);
     }
   if (const JsonValue* n = rk.take("count"))
     if (auto x = r.number(*n, "\"count\"")) {
-      if (std::floor(*x) == *x && *x >= 0 && *x <= format::kMaxRippleCount)
+      if (auto problem = ripple_count_problem("a ripple's \"count\"", *x); problem.empty())
         c.ripple_count = static_cast<int>(*x);
       else
-        r.error(n->offset,
-                "a ripple's \"count\" is a whole number from 0 to " + std::to_string(format::kMaxRippleCount));
+        r.error(n->offset, problem);
     }
   rk.finish();
 }
@@ -156,10 +150,10 @@ void read_ripple(FieldReader& r, const JsonValue& ripple, Component& c) {
 // How deep a profile labellum is (DESIGN.md section 3): 1 a pouch, 0 a flat lip.
 void read_depth(FieldReader& r, const JsonValue& depth, Component& c) {
   if (auto x = r.number(depth, "\"depth\"")) {
-    if (*x >= format::kMinLabellumDepth && *x <= format::kMaxLabellumDepth)
+    if (auto problem = depth_problem("a labellum's \"depth\"", *x); problem.empty())
       c.depth = *x;
     else
-      r.error(depth.offset, "a labellum's \"depth\" is a number from 0 (a flat lip) to 1 (a pouch as deep as it is tall)");
+      r.error(depth.offset, problem);
   }
 }
 
@@ -169,11 +163,13 @@ const JsonValue* read_profile(FieldReader& r, ObjectKeys& keys, bool kind_ok, Co
   const JsonValue* profile = keys.take("profile");
   const JsonValue* ripple = keys.take("ripple");
   if (profile) {
-    if (kind_ok && c.kind != ComponentKind::Labellum) r.error(profile->offset, "a \"profile\" makes a labellum only");
+    if (kind_ok) {
+      if (auto problem = profile_kind_problem("a \"profile\"", c.kind); !problem.empty())
+        r.error(profile->offset, problem);
+    }
     if (auto st = r.stroke(*profile, "profile")) {
-      if (st->points.size() < format::kMinProfilePoints)
-        r.error(profile->offset,
-                "a \"profile\" needs at least " + std::to_string(format::kMinProfilePoints) + " points");
+      if (auto problem = profile_points_problem("a \"profile\"", st->points.size()); !problem.empty())
+        r.error(profile->offset, problem);
       c.profile = std::move(*st);
     }
     c.surface = SurfaceKind::Profile;
@@ -197,7 +193,7 @@ const JsonValue* read_profile(FieldReader& r, ObjectKeys& keys, bool kind_ok, Co
 void read_outline(FieldReader& r, ObjectKeys& keys, const JsonValue& v, bool kind_ok, Component& c) {
   if (const JsonValue* outline = keys.take("outline")) {
     if (c.surface != SurfaceKind::Cutout)
-      r.error(outline->offset, "a part is an \"outline\", a \"profile\" or three strokes: one of them");
+      r.error(outline->offset, one_surface_problem("\"outline\"", "\"profile\""));
     else if (auto s = r.stroke(*outline, "outline"))
       c.outline = std::move(*s);
   } else if (kind_ok && c.surface == SurfaceKind::Cutout) {
@@ -228,20 +224,19 @@ void read_common_fields(FieldReader& r, ObjectKeys& keys, Component& c) {
   if (const JsonValue* detail = keys.take("detail")) {
     c.detail_offset = detail->offset;
     if (auto d = r.number(*detail, "\"detail\"")) {
-      if (*d > 0)
+      if (auto problem = detail_problem("\"detail\"", *d); problem.empty())
         c.detail = *d;
       else
-        r.error(detail->offset, "\"detail\" must be a positive spacing in document units");
+        r.error(detail->offset, problem);
     }
   }
   c.layer = default_layer(c.kind);
   if (const JsonValue* layer = keys.take("layer")) {
     if (auto l = r.number(*layer, "\"layer\"")) {
-      if (std::floor(*l) == *l && *l >= 0 && *l <= format::kMaxLayer)  // 1.0 is a whole number, as in JSON Schema
+      if (auto problem = layer_problem("\"layer\"", *l); problem.empty())
         c.layer = static_cast<int>(*l);
       else
-        r.error(layer->offset,
-                "\"layer\" must be a whole number from 0 (back) to " + std::to_string(format::kMaxLayer) + " (front)");
+        r.error(layer->offset, problem);
     }
   }
   if (const JsonValue* snap = keys.take("snap")) {

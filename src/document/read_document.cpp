@@ -8,11 +8,13 @@
 #include <utility>
 
 #include "base/quote.h"
+#include "document/component_rules.h"
 #include "document/document_name.h"
 #include "document/field_reader.h"
 #include "document/json_tree.h"
 #include "document/read_component.h"
 #include "document/read_operation.h"
+#include "document/read_svg.h"
 
 namespace orchid {
 namespace {
@@ -24,10 +26,7 @@ std::string read_name(FieldReader& r, const JsonValue* name) {
     if (problem.empty()) return name->string;
     r.error(name->offset, problem);
   }
-  const std::string& path = r.source()->path();
-  std::string stem = path.substr(path.find_last_of('/') + 1);
-  stem = stem.substr(0, stem.find('.'));
-  return stem.empty() ? "orchid" : stem;
+  return name_from_path(r.source()->path());
 }
 
 // The "units", which also sets the range of the coordinates read after them.
@@ -64,8 +63,7 @@ std::vector<Component> read_components(FieldReader& r, const JsonValue& componen
       if (other.id == c->id) {
         const auto first = r.source()->line_column(other.offset);
         r.set_component(c->id);
-        r.error(components.items[i].offset, "duplicate id " + quoted_input(c->id, '"') + " (first used at line " +
-                                                std::to_string(first.line) + ")");
+        r.error(components.items[i].offset, duplicate_id_problem(c->id, first.line));
         r.set_component("");
       }
     out.push_back(std::move(*c));
@@ -129,6 +127,7 @@ std::optional<Document> read_document(const SourceFile& source, Problems& proble
                       std::to_string(limits.max_file_bytes)});
     return std::nullopt;
   }
+  if (looks_like_xml(source.text())) return read_svg(source, problems, limits);
   auto root = parse_json(source, problems);
   if (!root) return std::nullopt;
   auto shared = std::make_shared<const SourceFile>(source);
@@ -138,13 +137,19 @@ std::optional<Document> read_document(const SourceFile& source, Problems& proble
   return doc;
 }
 
+std::optional<std::vector<Operation>> read_ops_json(const SourceFile& text, std::shared_ptr<const SourceFile> placed_in,
+                                                    Problems& problems, ReadLimits limits) {
+  auto root = parse_json(text, problems);
+  if (!root) return std::nullopt;
+  FieldReader reader(std::move(placed_in), problems, limits);
+  return read_ops_root(reader, *root);
+}
+
 std::optional<std::vector<Operation>> read_ops_file(const std::string& path, Problems& problems, ReadLimits limits) {
   auto source = load_source(path, limits.max_file_bytes, problems);
   if (!source) return std::nullopt;
-  auto root = parse_json(*source, problems);
-  if (!root) return std::nullopt;
-  FieldReader reader(std::make_shared<const SourceFile>(std::move(*source)), problems, limits);
-  return read_ops_root(reader, *root);
+  auto shared = std::make_shared<const SourceFile>(std::move(*source));
+  return read_ops_json(*shared, shared, problems, limits);
 }
 
 std::optional<Document> read_document_file(const std::string& path, Problems& problems, ReadLimits limits) {

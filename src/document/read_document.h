@@ -1,7 +1,8 @@
-// Reading orchid documents (DESIGN.md section 3) from JSON, with every rule checked and
+// Reading orchid documents (DESIGN.md section 3) from JSON or SVG, with every rule checked and
 // every problem placed at its file, line and column.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,7 +14,8 @@
 
 namespace orchid {
 
-// Parses and validates an "orchid/1" document. Collects every problem it can find
+// Parses and validates an "orchid/1" document, or an SVG drawing (read_svg.h) when the
+// text is XML (its first byte but white space and a BOM is '<'). Collects every problem it can find
 // (not just the first) and returns nullopt if there was any.
 std::optional<Document> read_document(const SourceFile& source, Problems& problems, ReadLimits limits = {});
 
@@ -24,5 +26,12 @@ std::optional<Document> read_document_file(const std::string& path, Problems& pr
 // commands). Its operations run after the document's, in the order given.
 std::optional<std::vector<Operation>> read_ops_file(const std::string& path, Problems& problems,
                                                     ReadLimits limits = {});
+
+// The operations of an "orchid-ops/1" JSON text, parsed from `text` and placed in
+// `placed_in`: the same file, or one whose bytes stand at the same offsets (an SVG whose
+// <metadata> holds the JSON, `text` being it with every byte around the JSON blanked).
+// The operations remember `placed_in` for later messages.
+std::optional<std::vector<Operation>> read_ops_json(const SourceFile& text, std::shared_ptr<const SourceFile> placed_in,
+                                                    Problems& problems, ReadLimits limits = {});
 
 }  // namespace orchid
