@@ -42,9 +42,10 @@ std::vector<std::string> part_ids(const SvgWalk& walk, const SvgTree& tree, cons
       else
         ids[i] = id->value, used.insert(id->value);
     }
-  for (std::size_t i = 0, n = 1; i < walk.parts.size(); ++i) {
+  for (std::size_t i = 0; i < walk.parts.size(); ++i) {
     if (tree.elements[walk.parts[i].element].attribute("id")) continue;
     const std::string kind = kind_name(walk.parts[i].kind);
+    std::size_t n = 1;
     while (used.count(kind + "-" + std::to_string(n))) ++n;
     ids[i] = kind + "-" + std::to_string(n);
     used.insert(ids[i]);
@@ -53,7 +54,7 @@ std::vector<std::string> part_ids(const SvgWalk& walk, const SvgTree& tree, cons
 }
 
 std::vector<Component> components(const SvgWalk& walk, const SvgTree& tree, const SvgReport& report,
-                                  const ReadLimits& limits) {
+                                  const ReadLimits& limits, bool walked) {
   std::vector<Component> out;
   if (walk.parts.size() > limits.max_components) {
     report.at(tree.elements[0].offset, "", "there are " + std::to_string(walk.parts.size()) +
@@ -63,7 +64,7 @@ std::vector<Component> components(const SvgWalk& walk, const SvgTree& tree, cons
   }
   const std::vector<std::string> ids = part_ids(walk, tree, report);
   for (std::size_t i = 0; i < walk.parts.size(); ++i) {
-    if (ids[i].empty()) continue;
+    if (ids[i].empty() || walk.parts[i].broken) continue;
     auto c = svg_component(walk.parts[i], tree, ids[i], report);
     if (!c) continue;
     for (const Component& other : out)
@@ -71,7 +72,7 @@ std::vector<Component> components(const SvgWalk& walk, const SvgTree& tree, cons
         report.at(c->offset, c->id, duplicate_id_problem(c->id, report.source.line_column(other.offset).line));
     out.push_back(std::move(*c));
   }
-  if (walk.parts.empty())
+  if (walk.parts.empty() && walked)
     report.at(tree.elements[0].offset, "", "the drawing has no components: there is nothing to build (draw a closed "
                                            "path, or a group with data-orchid-kind)");
   return out;
@@ -94,7 +95,7 @@ std::optional<Document> read_svg(const SourceFile& source, Problems& problems, R
   auto canvas = read_svg_canvas(tree->elements[0], report);
   if (!canvas) return std::nullopt;
   SvgWalk walk;
-  walk_svg(*tree, *canvas, limits, report, walk);
+  const bool walked = walk_svg(*tree, *canvas, limits, report, walk);
   // A group that drew nothing (all hidden, or empty) is no part, unless it asked to be one.
   walk.parts.erase(std::remove_if(walk.parts.begin(), walk.parts.end(),
                                   [](const SvgPart& p) { return p.strokes.empty() && !p.kind_given; }),
@@ -104,7 +105,7 @@ std::optional<Document> read_svg(const SourceFile& source, Problems& problems, R
   doc.name = read_name(tree->elements[0], report);
   doc.units = canvas->units;
   doc.head = canvas->head;
-  doc.components = components(walk, *tree, report, limits);
+  doc.components = components(walk, *tree, report, limits, walked);
   if (auto ops = svg_metadata_ops(*tree, walk.metadata, shared, problems, limits)) doc.operations = std::move(*ops);
   if (problems.size() != before) return std::nullopt;
   return doc;

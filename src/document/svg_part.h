@@ -25,7 +25,8 @@ struct SvgPartStroke {
 struct SvgPart {
   std::size_t element = 0;  // the group (or lone shape) that is the component
   ComponentKind kind = ComponentKind::Cutout;
-  bool kind_given = false;  // by data-orchid-kind (or a lone shape): no strokes is then an error
+  bool kind_given = false;
+  bool broken = false;      // a problem was found inside it: it is not assembled  // by data-orchid-kind (or a lone shape): no strokes is then an error
   std::optional<int> layer;  // its Inkscape layer's onion-skin index
   std::size_t layer_element = 0;
   std::vector<SvgPartStroke> strokes;

@@ -72,9 +72,14 @@ class Walker {
     top.visible = svg_visible(root, true);
     push_children(top);
     while (!stack_.empty()) {
-      Frame f = stack_.back();
+      const Frame f = stack_.back();
       stack_.pop_back();
+      const std::size_t problems = report_.problems.size(), parts = out_.parts.size();
       visit(f);
+      if (report_.problems.size() == problems) continue;
+      // A component with a broken stroke is not checked further: its problem is said.
+      if (f.part != kNoPart) out_.parts[f.part].broken = true;
+      if (out_.parts.size() > parts) out_.parts.back().broken = true;
     }
     return ok_;
   }
@@ -187,16 +192,18 @@ class Walker {
 
   void shape(const SvgElement& e, const std::string& name, Frame f) {
     const bool lone = f.part == kNoPart;
-    ok_ = check_orchid_attributes(e, lone ? SvgPlace::LoneShape : SvgPlace::Stroke, report_, part_id(f)) && ok_;
+    const XmlAttribute* own_id = e.attribute("id");
+    const std::string component = lone ? (own_id ? own_id->value : "") : part_id(f);
+    ok_ = check_orchid_attributes(e, lone ? SvgPlace::LoneShape : SvgPlace::Stroke, report_, component) && ok_;
     if (!f.visible) return;
     SvgStrokeRole role = SvgStrokeRole::None;
     if (const XmlAttribute* r = e.attribute("data-orchid-stroke")) {
-      auto parsed = read_orchid_role(*r, report_, part_id(f));
+      auto parsed = read_orchid_role(*r, report_, component);
       if (!parsed) return void(ok_ = false);
       role = *parsed;
     }
     std::vector<SvgStroke> strokes;
-    if (!svg_shape_strokes(e, name, f.ctm, budget_, report_, part_id(f), strokes)) return void(ok_ = false);
+    if (!svg_shape_strokes(e, name, f.ctm, budget_, report_, component, strokes)) return void(ok_ = false);
     if (strokes.empty()) return;
     if (lone) {
       std::optional<ComponentKind> kind = f.in_kind_layer ? f.layer_kind : ComponentKind::Cutout;
