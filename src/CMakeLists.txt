@@ -52,6 +52,7 @@ orchid_stage(document SOURCES
   document/component.cpp
   document/document_name.cpp
   document/field_reader.cpp
+  document/join_outline.cpp
   document/read_component.cpp
   document/read_operation.cpp
   document/read_document.cpp

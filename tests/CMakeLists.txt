@@ -31,6 +31,7 @@ add_executable(orchid_tests
   document/input_budget_test.cpp
   document/color_test.cpp
   document/field_reader_test.cpp
+  document/join_outline_test.cpp
   document/read_component_test.cpp
   document/read_operation_test.cpp
   document/read_document_test.cpp

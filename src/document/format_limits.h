@@ -36,6 +36,14 @@ inline constexpr std::size_t kMinOutlinePoints = 3;  // distinct ones, checked b
 inline constexpr std::size_t kMinModifierPoints = 2;
 inline constexpr std::size_t kMinCreaseLinePoints = 2;
 inline constexpr std::size_t kMaxCreaseLinePoints = 256;
+// An outline drawn in several open strokes (document/join_outline.h): at most this many,
+// and end gaps up to this fraction of the joined outline's bounding-box diagonal closed.
+// 2% is less than one step of an outline's default resampling (its perimeter / 96: for a
+// circle 2.3% of the diagonal), so the straight chord that closes a gap is no longer than
+// the edges the resampled outline has anyway, and it is about a pen's width where a petal
+// is drawn (0.6 mm on a 30 mm petal); a wider gap is more likely an unfinished drawing.
+inline constexpr std::size_t kMaxOutlineStrokes = 64;
+inline constexpr double kOutlineJoinFraction = 0.02;
 // A modifier across the part: its curve's x from the left edge (-1) to the right (+1).
 inline constexpr double kAcrossMinX = -1, kAcrossMaxX = 1;
 // A modifier along the part: its curve's t from the base (0) to the tip (1).
