@@ -17,15 +17,18 @@ layer 0..15 (and whole numbers), ripple count 0..64 and height >= 0, labellum de
 and crease angle, rotate yaw and pitch -360..360, arrange sepals and petals 0..180,
 fold arc and rigidity 0..1, law, a fold's angle or drag, modifier across (0, 1)
 exclusive, across curve x -1..1, along t 0..1, modifier point counts and forms, stroke
-point counts (outline 3, axis/left/right 2, profile 3, crease line 2 to 256),
+point counts (outline 3, axis/left/right 2, profile 3, crease line 2 to 256), an
+outline in 1 to 64 open strokes of 2 points at least (and never strokes and points mixed),
 components 1..256, material colour pattern, materials not read yet (texture, bump,
 pattern), units, format, kind, snap's type, unknown keys.
 
 Not covered, because the schema cannot state them: coordinates within a kilometre of
 the origin (the bound depends on the document's units), an outline's distinct points,
-self-crossings and area, a detail too fine for the outline's size (the flower's point
-budget), the ids operations name existing, and the 2,000,000-point stroke limit (a
-document at it is 30 MB; field_reader_test covers it).
+self-crossings and area, whether an outline's strokes join into one loop (gaps past 2%
+of its diagonal, three ends meeting, separate loops: join_outline_test covers them), a
+detail too fine for the outline's size (the flower's point budget), the ids operations
+name existing, and the 2,000,000-point stroke limit (a document at it is 30 MB;
+field_reader_test covers it).
 """
 import copy
 import json
@@ -181,6 +184,25 @@ for key in ("axis", "left", "right"):
 case("axis points", "2", True, component("s", "axis", [[0, 4], [0, 40]]))
 case("profile points", "3", True, component("lip", "profile", [[-8, -3], [0, -20], [8, -3]]))
 case("profile points", "2", False, component("lip", "profile", [[-8, -3], [8, -3]]))
+# an outline in open strokes: 1 to 64 of them, each of 2 points at least, never mixed with points
+def square_strokes(n):
+    """The square sq (20 by 20 at x 30) in n straight strokes of equal length round it."""
+    def at(t):  # the point t along the perimeter from (30, 0), counter-clockwise
+        side, u = divmod(t, 20)
+        return [[30 + u, 0], [50, u], [50 - u, 20], [30, 20 - u]][int(side) % 4]
+    return [[at(80 * i / n), at(80 * (i + 1) / n)] for i in range(n)]
+
+
+case("outline strokes", "2", True, component("sq", "outline", [[[30, 0], [50, 0], [50, 20]], [[30, 0], [30, 20], [50, 20]]]))
+case("outline strokes", "1 closed", True, component("sq", "outline", [[[30, 0], [50, 0], [50, 20], [30, 20], [30, 0]]]))
+case("outline strokes", "64", True, component("sq", "outline", square_strokes(64)))
+case("outline strokes", "65", False, component("sq", "outline", square_strokes(65)))
+case("outline strokes", "a stroke of 1 point", False,
+     component("sq", "outline", [[[30, 0], [50, 0], [50, 20]], [[50, 20], [30, 20], [30, 0]], [[30, 0]]]))
+case("outline strokes", "a stroke and a point", False, component("sq", "outline", [[[30, 0], [50, 0], [50, 20]], [30, 20]]))
+case("outline strokes", "a point and a stroke", False,
+     component("sq", "outline", [[30, 0], [50, 0], [[50, 20], [30, 20], [30, 0]]]))
+case("outline strokes", "none", False, component("sq", "outline", []))
 case("crease line points", "2", True, operation("crease", "line", [[29, 10], [51, 10]]))
 case("crease line points", "1", False, operation("crease", "line", [[29, 10]]))
 case("crease line points", "3", True, operation("crease", "line", [[29, 10], [40, 11], [51, 10]]))

@@ -10,6 +10,7 @@
 
 #include "base/quote.h"
 #include "document/format_limits.h"
+#include "document/join_outline.h"
 
 namespace orchid {
 namespace {
@@ -159,7 +160,8 @@ void read_depth(FieldReader& r, const JsonValue& depth, Component& c) {
     if (*x >= format::kMinLabellumDepth && *x <= format::kMaxLabellumDepth)
       c.depth = *x;
     else
-      r.error(depth.offset, "a labellum's \"depth\" is a number from 0 (a flat lip) to 1 (a pouch as deep as it is tall)");
+      r.error(depth.offset,
+              "a labellum's \"depth\" is a number from 0 (a flat lip) to 1 (a pouch as deep as it is tall)");
   }
 }
 
@@ -193,13 +195,70 @@ const JsonValue* read_profile(FieldReader& r, ObjectKeys& keys, bool kind_ok, Co
   return profile;
 }
 
-// A paper cutout's (or a column's) outline, when the component has no other surface.
+// Whether an item of "outline" is a stroke (an array of points) rather than a point:
+// an array whose first item is an array.
+bool is_stroke_item(const JsonValue& item) {
+  return item.type == JsonValue::Type::Array && !item.items.empty() &&
+         item.items.front().type == JsonValue::Type::Array;
+}
+
+// An outline drawn in several open strokes, [[[x, y], ...], ...] (DESIGN.md section 3),
+// joined end to end into one closed stroke.
+std::optional<Stroke> read_outline_strokes(FieldReader& r, const JsonValue& outline) {
+  std::vector<Stroke> pieces;
+  bool ok = true;
+  for (std::size_t i = 0; i < outline.items.size(); ++i) {
+    const JsonValue& item = outline.items[i];
+    if (item.type == JsonValue::Type::Array && !is_stroke_item(item) && !item.items.empty()) {
+      r.error(item.offset, "item " + std::to_string(i) + " of \"outline\" is a point, but item 0 is a stroke: " +
+                               "an outline is one stroke [[x, y], ...] or a list of strokes [[[x, y], ...], ...]");
+      return std::nullopt;
+    }
+    if (auto st = r.stroke(item, "outline[" + std::to_string(i) + "]"))
+      pieces.push_back(std::move(*st));
+    else
+      ok = false;
+  }
+  if (!ok) return std::nullopt;
+  Stroke joined;
+  JoinProblem problem;
+  if (!join_outline(pieces, joined, problem)) {
+    r.error(problem.offset, problem.message);
+    return std::nullopt;
+  }
+  if (joined.points.size() > r.limits().max_stroke_points) {
+    r.error(outline.offset, "\"outline\" has " + std::to_string(joined.points.size()) +
+                                " points in all its strokes, more than the limit of " +
+                                std::to_string(r.limits().max_stroke_points));
+    return std::nullopt;
+  }
+  joined.offset = outline.offset;
+  return joined;
+}
+
+// An outline as one closed stroke; one whose items are strokes is refused at the first.
+std::optional<Stroke> read_outline_stroke(FieldReader& r, const JsonValue& outline) {
+  for (std::size_t i = 1; i < outline.items.size(); ++i)
+    if (is_stroke_item(outline.items[i])) {
+      r.error(outline.items[i].offset,
+              "item " + std::to_string(i) + " of \"outline\" is a stroke, but item 0 is a point: " +
+                  "an outline is one stroke [[x, y], ...] or a list of strokes [[[x, y], ...], ...]");
+      return std::nullopt;
+    }
+  return r.stroke(outline, "outline");
+}
+
+// A paper cutout's (or a column's) outline, when the component has no other surface:
+// one closed stroke, or a list of open strokes that join end to end.
 void read_outline(FieldReader& r, ObjectKeys& keys, const JsonValue& v, bool kind_ok, Component& c) {
   if (const JsonValue* outline = keys.take("outline")) {
-    if (c.surface != SurfaceKind::Cutout)
+    if (c.surface != SurfaceKind::Cutout) {
       r.error(outline->offset, "a part is an \"outline\", a \"profile\" or three strokes: one of them");
-    else if (auto s = r.stroke(*outline, "outline"))
-      c.outline = std::move(*s);
+    } else if (r.expect(*outline, JsonValue::Type::Array, "\"outline\"")) {
+      const bool strokes = !outline->items.empty() && is_stroke_item(outline->items.front());
+      if (auto s = strokes ? read_outline_strokes(r, *outline) : read_outline_stroke(r, *outline))
+        c.outline = std::move(*s);
+    }
   } else if (kind_ok && c.surface == SurfaceKind::Cutout) {
     r.error(v.offset,
             "a component needs an \"outline\" (or, for sepals and petals, \"axis\", \"left\" and \"right\"; "

@@ -49,6 +49,8 @@ std::vector<std::pair<std::string, std::string>> placeholders() {
       {"MIN_THREE_STROKE_POINTS", number(kMinThreeStrokePoints)},
       {"MIN_PROFILE_POINTS", number(kMinProfilePoints)},
       {"MIN_OUTLINE_POINTS", number(kMinOutlinePoints)},
+      {"MAX_OUTLINE_STROKES", number(kMaxOutlineStrokes)},
+      {"OUTLINE_JOIN_PERCENT", number(kOutlineJoinFraction * 100)},
       {"MIN_MODIFIER_POINTS", number(kMinModifierPoints)},
       {"MIN_CREASE_LINE_POINTS", number(kMinCreaseLinePoints)},
       {"MAX_CREASE_LINE_POINTS", number(kMaxCreaseLinePoints)},

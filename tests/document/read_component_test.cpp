@@ -79,10 +79,12 @@ TEST(ReadComponent, ReadsAProfileLabellumsDepthFromZeroToOne) {
   JsonText pouch(R"({"id": "lip", "kind": "labellum", "profile": [[-8, -3], [0, -20], [8, -3]]})");
   EXPECT_EQ(read(pouch)->depth, 1);  // the paper's pouch by default
   for (const char* bad : {"-0.01", "1.5"})
-    EXPECT_NE(only_problem(std::string(R"({"id": "l", "kind": "labellum", "profile": [[-8, -3], [0, -20], [8, -3]], "depth": )") +
-                           bad + "}")
-                  .find("a labellum's \"depth\" is a number from 0 (a flat lip) to 1"),
-              std::string::npos)
+    EXPECT_NE(
+        only_problem(
+            std::string(R"({"id": "l", "kind": "labellum", "profile": [[-8, -3], [0, -20], [8, -3]], "depth": )") +
+            bad + "}")
+            .find("a labellum's \"depth\" is a number from 0 (a flat lip) to 1"),
+        std::string::npos)
         << bad;
   EXPECT_NE(only_problem(R"({"id": "c", "kind": "cutout", "outline": [[0, 0], [1, 0], [0, 1]], "depth": 0})")
                 .find("a \"depth\" goes with a labellum's \"profile\""),
@@ -149,7 +151,8 @@ TEST(ReadComponent, SaysWhichMaterialFeaturesAreNotSupportedYet) {
 // A sepal with the one modifier `modifier`.
 std::string sepal_with(const std::string& modifier) {
   return R"({"id": "s", "kind": "sepal", "axis": [[0, 4], [0, 40]], "left": [[0, 4], [-9, 20], [0, 40]],
-    "right": [[0, 4], [9, 20], [0, 40]], "modifiers": [)" + modifier + "]}";
+    "right": [[0, 4], [9, 20], [0, 40]], "modifiers": [)" +
+         modifier + "]}";
 }
 
 TEST(ReadComponent, RefusesAnAcrossCurveOutsideTheEdgesAtItsPoint) {
@@ -179,6 +182,38 @@ TEST(ReadComponent, QuotesAndCutsAnEchoedKindOrColour) {
   const std::string colour = only_problem(
       R"({"id": "a", "kind": "cutout", "outline": [[0, 0], [1, 0], [0, 1]], "material": {"color": "#\u009b31m"}})");
   EXPECT_NE(colour.find("not \"#\\u009b31m\""), std::string::npos) << colour;
+}
+
+TEST(ReadComponent, JoinsAnOutlineDrawnInSeveralStrokes) {
+  JsonText t(R"({"id": "c", "kind": "cutout", "outline": [[[4, 4], [0, 4], [0, 0]], [[0, 0], [4, 0], [4, 4]]]})");
+  const auto c = read(t);
+  ASSERT_TRUE(c) << t.only_problem();
+  EXPECT_EQ(c->surface, SurfaceKind::Cutout);
+  EXPECT_EQ(c->outline.points, (std::vector<Vec2>{{4, 4}, {0, 4}, {0, 0}, {4, 0}}));
+  EXPECT_EQ(c->outline.point_offsets.size(), 4u);
+  EXPECT_EQ(c->outline.offset, 41u);  // the outline's array
+}
+
+TEST(ReadComponent, PlacesAnOutlineThatDoesNotJoinAtTheOffendingStroke) {
+  EXPECT_EQ(
+      only_problem(R"({"id": "c", "kind": "cutout", "outline": [[[4, 4], [0, 4], [0, 0]], [[0, 0], [4, 0], [4, 3]]]})"),
+      "test.json:1:44: error: component 'c': the first point of stroke 1 of the outline is 1 from every "
+      "other stroke end (gaps up to 0.113 are closed): the outline is open there");
+  EXPECT_EQ(only_problem(R"({"id": "c", "kind": "cutout", "outline": [[[0, 0], [4, 0], [0, 4]], [[1, 1]]]})"),
+            "test.json:1:69: error: component 'c': stroke 2 of the outline has 1 point; a stroke that joins "
+            "others needs at least 2");
+}
+
+TEST(ReadComponent, RefusesAnOutlineMixingPointsAndStrokesAtTheOddItem) {
+  EXPECT_EQ(only_problem(R"({"id": "c", "kind": "cutout", "outline": [[[0, 0], [4, 0], [0, 4]], [1, 1]]})"),
+            "test.json:1:69: error: component 'c': item 1 of \"outline\" is a point, but item 0 is a stroke: an "
+            "outline is one stroke [[x, y], ...] or a list of strokes [[[x, y], ...], ...]");
+  EXPECT_NE(only_problem(R"({"id": "c", "kind": "cutout", "outline": [[0, 0], [4, 0], [[0, 4], [0, 0]]]})")
+                .find("1:59: error: component 'c': item 2 of \"outline\" is a stroke, but item 0 is a point"),
+            std::string::npos);
+  EXPECT_NE(
+      only_problem(R"({"id": "c", "kind": "cutout", "outline": [[[0, 0], [4, 0]], [[4, 0], [1]]]})").find("1:70:"),
+      std::string::npos);
 }
 
 }  // namespace
