@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "document/component_rules.h"
+#include "document/format_limits.h"
+#include "document/join_outline.h"
 #include "document/svg_orchid_attributes.h"
 
 namespace orchid {
@@ -25,8 +27,9 @@ const char* role_name(SvgStrokeRole role) {
 
 class Assembler {
  public:
-  Assembler(const SvgPart& part, const SvgTree& tree, const std::string& id, const SvgReport& report)
-      : part_(part), tree_(tree), report_(report) {
+  Assembler(const SvgPart& part, const SvgTree& tree, const std::string& id, std::size_t max_points,
+            const SvgReport& report)
+      : part_(part), tree_(tree), report_(report), max_points_(max_points) {
     c_.id = id;
     c_.kind = part.kind;
     c_.offset = tree.elements[part.element].offset;
@@ -105,8 +108,16 @@ class Assembler {
       if (p->stroke.closed)
         return error(at(*pieces[1]), "two outlines in one component: " + name(*pieces[0]) + " and " + name(*pieces[1]) +
                                          " (an outline in several strokes is made of open ones)");
-    error(at(*pieces[1]), "an outline in several open strokes (" + name(*pieces[0]) + " and " + name(*pieces[1]) +
-                              ") is not supported by this version of orchidc yet");
+    if (pieces.size() > format::kMaxOutlineStrokes)
+      return error(at(*pieces[format::kMaxOutlineStrokes]),
+                   "an outline in more than " + std::to_string(format::kMaxOutlineStrokes) + " strokes, the limit");
+    std::vector<Stroke> strokes;
+    for (const SvgPartStroke* p : pieces) strokes.push_back(stroke_of(*p));
+    JoinProblem problem;
+    if (!join_outline(strokes, c_.outline, problem)) return error(problem.offset, problem.message);
+    if (c_.outline.points.size() > max_points_)
+      error(c_.offset, "the outline has " + std::to_string(c_.outline.points.size()) +
+                           " points in all its strokes, more than the limit of " + std::to_string(max_points_));
   }
 
   void three_strokes() {
@@ -170,6 +181,7 @@ class Assembler {
   const SvgPart& part_;
   const SvgTree& tree_;
   const SvgReport& report_;
+  std::size_t max_points_;
   Component c_;
   std::array<std::vector<const SvgPartStroke*>, 6> by_role_;
   bool ok_ = true;
@@ -178,8 +190,8 @@ class Assembler {
 }  // namespace
 
 std::optional<Component> svg_component(const SvgPart& part, const SvgTree& tree, const std::string& id,
-                                       const SvgReport& report) {
-  return Assembler(part, tree, id, report).run();
+                                       std::size_t max_points, const SvgReport& report) {
+  return Assembler(part, tree, id, max_points, report).run();
 }
 
 }  // namespace orchid

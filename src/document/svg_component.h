@@ -15,8 +15,9 @@
 
 namespace orchid {
 
-// The component `part` makes, with the id `id`; nullopt with problems placed.
+// The component `part` makes, with the id `id`, an outline joined from several strokes
+// holding at most `max_points` (ReadLimits::max_stroke_points); nullopt with problems placed.
 std::optional<Component> svg_component(const SvgPart& part, const SvgTree& tree, const std::string& id,
-                                       const SvgReport& report);
+                                       std::size_t max_points, const SvgReport& report);
 
 }  // namespace orchid
