@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "document/component_rules.h"
-#include "document/format_limits.h"
 #include "document/join_outline.h"
 #include "document/svg_orchid_attributes.h"
 
@@ -89,11 +88,11 @@ class Assembler {
     return ok_;
   }
 
-  static Stroke stroke_of(const SvgPartStroke& s) {
+  Stroke stroke_of(const SvgPartStroke& s) const {
     Stroke out;
     out.points = s.stroke.points;
     out.point_offsets = s.stroke.offsets;
-    out.offset = s.stroke.offsets.empty() ? 0 : s.stroke.offsets.front();
+    out.offset = at(s);
     return out;
   }
   const std::vector<const SvgPartStroke*>& list(SvgStrokeRole role) const { return by_role_[static_cast<int>(role)]; }
@@ -108,9 +107,6 @@ class Assembler {
       if (p->stroke.closed)
         return error(at(*pieces[1]), "two outlines in one component: " + name(*pieces[0]) + " and " + name(*pieces[1]) +
                                          " (an outline in several strokes is made of open ones)");
-    if (pieces.size() > format::kMaxOutlineStrokes)
-      return error(at(*pieces[format::kMaxOutlineStrokes]),
-                   "an outline in more than " + std::to_string(format::kMaxOutlineStrokes) + " strokes, the limit");
     std::vector<Stroke> strokes;
     for (const SvgPartStroke* p : pieces) strokes.push_back(stroke_of(*p));
     JoinProblem problem;

@@ -306,6 +306,20 @@ TEST(ReadSvg, RefusesTwoOutlinesAndAThreeStrokePartMissingARole) {
                    "make sepals and petals, not a column"));
 }
 
+TEST(ReadSvg, JoinsAnOutlineDrawnInSeveralOpenPaths) {
+  const Document doc = good(mm_drawing(R"(<g id="leaf" data-orchid-kind="petal">
+      <path data-orchid-stroke="outline" d="M 0 0 C 5 -5 15 -5 20 0"/>
+      <path data-orchid-stroke="outline" d="M 20.1 0 C 15 5 5 5 0 0.1"/></g>)"));
+  const Component& c = named(doc, "leaf");
+  EXPECT_EQ(c.surface, SurfaceKind::Cutout);
+  EXPECT_GT(c.outline.points.size(), 10u);
+  const Problem apart = only(mm_drawing(R"(<g id="leaf" data-orchid-kind="petal">
+      <path data-orchid-stroke="outline" d="M 0 0 L 20 0"/>
+      <path data-orchid-stroke="outline" d="M 20 10 L 0 10"/></g>)"));
+  EXPECT_EQ(apart.component, "leaf");
+  EXPECT_GE(apart.line, 3u);
+}
+
 TEST(ReadSvg, RefusesUnknownKindsRolesAndUse) {
   EXPECT_TRUE(says(only(mm_drawing(R"(<g data-orchid-kind="leaf"><circle r="1"/></g>)")), "unknown kind \"leaf\""));
   EXPECT_TRUE(says(only(mm_drawing(R"(<g data-orchid-kind="petal"><circle r="1" data-orchid-stroke="edge"/></g>)")),
