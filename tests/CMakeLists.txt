@@ -124,7 +124,7 @@ add_test(NAME outputs COMMAND ${CMAKE_SOURCE_DIR}/tests/outputs_test.sh ${ORCHID
 
 # Every reader has a fuzz target; here its corpus (samples, known-bad inputs, past
 # crashes, goldens) is replayed on every test run, and scripts/fuzz runs it under libFuzzer.
-foreach(target fuzz_document fuzz_gltf fuzz_png fuzz_build)
+foreach(target fuzz_document fuzz_svg fuzz_gltf fuzz_png fuzz_build)
   add_executable(${target}_replay fuzz/${target}.cpp fuzz/replay_main.cpp)
   target_link_libraries(${target}_replay PRIVATE orchid)
   if(ORCHID_FUZZ)
@@ -135,11 +135,13 @@ foreach(target fuzz_document fuzz_gltf fuzz_png fuzz_build)
   endif()
 endforeach()
 add_test(NAME fuzz_document_corpus COMMAND fuzz_document_replay ${CMAKE_SOURCE_DIR}/samples
-         ${CMAKE_SOURCE_DIR}/tests/data/bad ${CMAKE_SOURCE_DIR}/tests/data/fuzz)
+         ${CMAKE_SOURCE_DIR}/tests/data/bad ${CMAKE_SOURCE_DIR}/tests/data/fuzz ${CMAKE_SOURCE_DIR}/tests/data/svg)
+add_test(NAME fuzz_svg_corpus COMMAND fuzz_svg_replay ${CMAKE_SOURCE_DIR}/tests/data/svg)
 add_test(NAME fuzz_gltf_corpus COMMAND fuzz_gltf_replay ${CMAKE_SOURCE_DIR}/golden ${CMAKE_SOURCE_DIR}/tests/data/hostile)
 add_test(NAME fuzz_png_corpus COMMAND fuzz_png_replay ${CMAKE_SOURCE_DIR}/golden/renders ${CMAKE_SOURCE_DIR}/tests/data/hostile)
 add_test(NAME fuzz_build_corpus COMMAND fuzz_build_replay ${CMAKE_SOURCE_DIR}/samples
-         ${CMAKE_SOURCE_DIR}/tests/data/bad ${CMAKE_SOURCE_DIR}/tests/data/fuzz ${CMAKE_SOURCE_DIR}/tests/data/budgets)
+         ${CMAKE_SOURCE_DIR}/tests/data/bad ${CMAKE_SOURCE_DIR}/tests/data/fuzz ${CMAKE_SOURCE_DIR}/tests/data/budgets
+         ${CMAKE_SOURCE_DIR}/tests/data/svg)
 
 # The stages' order, as the build enforces it, and the include graph as a newcomer reads it.
 add_subdirectory(layering)

@@ -1,6 +1,7 @@
 // Strokes to a component: roles, surfaces and their rules.
 #include "document/svg_component.h"
 
+#include <algorithm>
 #include <array>
 #include <utility>
 #include <vector>
@@ -77,7 +78,10 @@ class Assembler {
                                    "outline, or give it a data-orchid-stroke (axis, left, right, outline or profile)");
         return false;
       }
-      by_role_[static_cast<int>(SvgStrokeRole::Outline)].push_back(unnamed[0]);
+      auto& outlines = by_role_[static_cast<int>(SvgStrokeRole::Outline)];
+      outlines.push_back(unnamed[0]);
+      std::sort(outlines.begin(), outlines.end(),  // in document order, for messages
+                [](const SvgPartStroke* x, const SvgPartStroke* y) { return x->element < y->element; });
     }
     for (SvgStrokeRole role : {SvgStrokeRole::Axis, SvgStrokeRole::Left, SvgStrokeRole::Right, SvgStrokeRole::Profile}) {
       const auto& list = by_role_[static_cast<int>(role)];
