@@ -221,4 +221,21 @@ refused "a 30 MB document is refused by its size" "bytes, more than the budget o
 refused "a document of too many tiny numbers is refused by their count" "more than 250000 values in one document" \
   "$orchidc" check "$tmp/values.json"
 
+# SVG drawings (issue 12): every command that reads a document reads Inkscape SVG too.
+svg=$root/tests/data/svg
+expect_exit "check takes an SVG drawing" 0 "$orchidc" check "$svg/orchid.svg"
+grep -q "orchid.svg: ok (6 components)" "$tmp/out" && ok "check counts the drawing's components" || bad "check of SVG: $(cat "$tmp/out")"
+expect_exit "build takes an SVG drawing" 0 "$orchidc" build "$svg/orchid.svg" -o "$tmp/svg.glb" -o "$tmp/svg.gltf"
+[ "$(head -c 4 "$tmp/svg.glb")" = glTF ] && ok "the SVG's .glb is binary glTF" || bad "the SVG's .glb has no glTF magic"
+grep -q '"dorsal-sepal"' "$tmp/svg.gltf" && ok "the SVG's group ids name the glTF's nodes" || bad "no node dorsal-sepal in the SVG's glTF"
+expect_exit "analyze takes an SVG drawing" 0 "$orchidc" analyze "$svg/orchid.svg" -o "$tmp/svg-analysis.json"
+expect_exit "a bad path in an SVG is bad data" 65 "$orchidc" build "$svg/bad-path.svg" -o "$tmp/bad-svg.glb"
+grep -qF "bad-path.svg:3:30: error: component 'leaf': in 'd': path command 'X' is not an SVG command" "$tmp/err" &&
+  ok "the bad path command is placed at FILE:LINE:COL" || bad "bad path message: $(cat "$tmp/err")"
+[ ! -e "$tmp/bad-svg.glb" ] && ok "a bad SVG leaves no output" || bad "a bad SVG left an output"
+for f in malformed:4:3 zero-viewbox:1:77 two-outlines:4:6 no-roles:4:6 not-finite:2:31; do
+  expect_exit "check refuses ${f%%:*}.svg" 65 "$orchidc" check "$svg/${f%%:*}.svg"
+  grep -q "^.*${f%%:*}.svg:${f#*:}: error: " "$tmp/err" && ok "${f%%:*}.svg is refused at ${f#*:}" || bad "${f%%:*}.svg: $(cat "$tmp/err")"
+done
+
 finish

@@ -79,4 +79,31 @@ refused "creases of too many hinge segments" 65 "hinge segments so far, more tha
   "$orchidc" build "$root/samples/cutouts/oval.json" --ops "$tmp/zigzag.ops.json" -o "$tmp/zigzag.glb"
 [ -e "$tmp/zigzag.glb" ] && bad "a refused build left its output" || ok "the refused build left no output"
 
+# SVG (issue 12): pugixml expands no entity and reads no external file. A billion laughs
+# stays one unexpanded reference in a <title> (the drawing reads, in well under a
+# second); an external entity naming /etc/passwd is never read: its reference is the
+# attribute's own text, refused as a colour, and nothing of the file is echoed.
+svg=$root/tests/data/svg
+expect_exit "a billion laughs stays inert" 0 timeout 10 "$orchidc" check "$svg/billion-laughs.svg"
+refused "an external entity is not read" 65 "data-orchid-color must be \"#rrggbb\" or \"#rgb\", not \"&xxe;\"" \
+  "$orchidc" check "$svg/external-entity.svg"
+grep -q "root:" "$tmp/err" && bad "something of /etc/passwd is echoed" || ok "nothing of /etc/passwd is echoed"
+python3 - "$tmp" <<'PY'
+import sys
+tmp = sys.argv[1]
+head = '<svg xmlns="http://www.w3.org/2000/svg" width="50mm" height="50mm" viewBox="0 0 50 50">'
+open(tmp + "/deep.svg", "w").write(head + "<g>" * 100000 + "</g>" * 100000 + "</svg>")
+open(tmp + "/wide.svg", "w").write(head + '<path id="p" d="M 0 0' + " L 1 1 L 2 0" * 40000 + '"/></svg>')
+open(tmp + "/attribute.svg", "w").write(head + '<circle id="c" r="1" title="' + "x" * 1500000 + '" cx="1e999"/></svg>')
+open(tmp + "/nan.svg", "w").write(head.replace('width="50mm"', 'width="NaNmm"') + '<circle r="1"/></svg>')
+open(tmp + "/transform.svg", "w").write(head + '<circle r="1" transform="scale(1e999)"/></svg>')
+PY
+refused "100000 nested groups are refused, not a stack overflow" 65 "nests elements more than 256 deep" \
+  "$orchidc" check "$tmp/deep.svg"
+refused "a path over the stroke's point budget" 65 "the path flattens to more than 50000 points" "$orchidc" check "$tmp/wide.svg"
+refused "a number after a huge attribute is placed" 65 "attribute.svg:1:1500122: error: component 'c': in 'cx': a number is too large (1e999)" \
+  "$orchidc" check "$tmp/attribute.svg"
+refused "NaN in the width" 65 "in 'width'" "$orchidc" check "$tmp/nan.svg"
+refused "1e999 in a transform" 65 "in 'transform': a number is too large (1e999)" "$orchidc" check "$tmp/transform.svg"
+
 finish
