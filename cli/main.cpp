@@ -20,7 +20,9 @@
 namespace orchid::cli {
 namespace {
 
-const char* const kDocument = "the orchid document (JSON, format \"orchid/1\")";
+const char* const kDocument =
+    "the orchid document (JSON, format \"orchid/1\"), or an Inkscape SVG drawing\n"
+    "(layers, groups and data-orchid-* attributes; see the README)";
 
 void add_ops_option(CLI::App* cmd, std::vector<std::string>& ops) {
   cmd->add_option("--ops", ops,
@@ -136,7 +138,8 @@ void add_schema(CLI::App& app, int& exit_code) {
 const char* const kAbout =
     "orchidc builds orchid flowers from sketched strokes, with no display.\n"
     "Write the parts of a flower as strokes in an orchid document (JSON, format \"orchid/1\";\n"
-    "`orchidc schema` prints its JSON Schema), then build it:\n\n"
+    "`orchidc schema` prints its JSON Schema), or draw them in Inkscape and save an SVG,\n"
+    "then build it:\n\n"
     "  orchidc build samples/cutouts/mitten.json -o mitten.glb -o mitten.png\n"
     "  orchidc render samples/cutout-flower.json -o flower.png --view front\n"
     "  orchidc analyze samples/cutouts/mitten.json -o mitten.svg\n"

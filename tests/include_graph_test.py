@@ -6,7 +6,8 @@
   enforces by include roots);
 - no two files include each other, directly or round a longer loop;
 - each heavy dependency is behind one door: CGAL in src/cgal/cgal.cpp, tinygltf in the
-  glTF writer and reader, OpenImageIO in the image module, CLI11 in cli/main.cpp;
+  glTF writer and reader, OpenImageIO in the image module, CLI11 in cli/main.cpp, pugixml
+  in src/document/svg_tree.cpp;
 - input files have one door too (issue 10, DESIGN.md section 5): only src/base/input_file.cpp
   opens files to read them (regular files only, never blocking, size-checked, names inside
   an input kept in its folder), so that every reader added later (SVG, textures, gallery
@@ -23,6 +24,7 @@ DOORS = {
     "tiny_gltf.h": {"src/export/gltf_writer.cpp", "src/export/gltf_reader.cpp"},
     "OpenImageIO/": {"src/imaging/oiio_module.cpp"},
     "CLI/": {"cli/main.cpp"},
+    "pugixml": {"src/document/svg_tree.cpp"},
 }
 
 # What opens a file, a folder or a process's output: POSIX, C and C++ streams, and the

@@ -5,20 +5,12 @@
 #include <string>
 
 #include "document/read_document.h"
-#include "flower/flower.h"
+#include "fuzz_budgets.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace orchid;
   Problems problems;
-  ReadLimits limits;
-  limits.max_stroke_points = 20000;  // keep each run short; the limits themselves are tested elsewhere
-  auto doc = read_document(SourceFile("fuzz.json", std::string(reinterpret_cast<const char*>(data), size)), problems, limits);
-  if (doc) {
-    BuildLimits build;
-    build.max_outline_points = 2e4;
-    build.max_surface_points = 2e4;
-    build_flower(*doc, problems, build);
-  }
-  for (const Problem& p : problems.list()) (void)format_problem(p);
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  fuzz::build_and_report(read_document(SourceFile("fuzz.json", text), problems, fuzz::read_limits()), problems);
   return 0;
 }
