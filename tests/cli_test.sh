@@ -228,6 +228,8 @@ grep -q "orchid.svg: ok (6 components)" "$tmp/out" && ok "check counts the drawi
 expect_exit "build takes an SVG drawing" 0 "$orchidc" build "$svg/orchid.svg" -o "$tmp/svg.glb" -o "$tmp/svg.gltf"
 [ "$(head -c 4 "$tmp/svg.glb")" = glTF ] && ok "the SVG's .glb is binary glTF" || bad "the SVG's .glb has no glTF magic"
 grep -q '"dorsal-sepal"' "$tmp/svg.gltf" && ok "the SVG's group ids name the glTF's nodes" || bad "no node dorsal-sepal in the SVG's glTF"
+expect_exit "check takes the drawing as Inkscape saved it" 0 "$orchidc" check "$svg/orchid-inkscape.svg"
+grep -q "ok (6 components)" "$tmp/out" && ok "Inkscape's save keeps the six components" || bad "Inkscape's save: $(cat "$tmp/out")"
 expect_exit "analyze takes an SVG drawing" 0 "$orchidc" analyze "$svg/orchid.svg" -o "$tmp/svg-analysis.json"
 expect_exit "a bad path in an SVG is bad data" 65 "$orchidc" build "$svg/bad-path.svg" -o "$tmp/bad-svg.glb"
 grep -qF "bad-path.svg:3:30: error: component 'leaf': in 'd': path command 'X' is not an SVG command" "$tmp/err" &&
