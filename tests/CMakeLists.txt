@@ -36,6 +36,8 @@ add_executable(orchid_tests
   document/read_operation_test.cpp
   document/read_document_test.cpp
   document/read_svg_test.cpp
+  document/xml_attributes_test.cpp
+  document/svg_style_test.cpp
   document/schema_test.cpp
   preprocess/outline_test.cpp
   cutout/lattice_test.cpp

@@ -119,9 +119,11 @@ class Walker {
     const SvgElement& e = element(f);
     const std::string name = names_.local(e);
     if (name == "metadata") out_.metadata.push_back(f.element);
-    if (name == "use") {
-      report_.at(e.offset, part_id(f), "<use> is not supported: unlink the clone in Inkscape (Edit > Clone > "
-                                       "Unlink Clone) so that the stroke is drawn where it is used");
+    if (name == "use" || name == "svg") {
+      report_.at(e.offset, part_id(f),
+                 name == "use" ? "<use> is not supported: unlink the clone in Inkscape (Edit > Clone > Unlink Clone) "
+                                 "so that the stroke is drawn where it is used"
+                               : "a nested <svg> is not supported: draw its strokes in a group of the drawing");
       ok_ = false;
       return;
     }

@@ -325,6 +325,7 @@ TEST(ReadSvg, RefusesUnknownKindsRolesAndUse) {
   EXPECT_TRUE(says(only(mm_drawing(R"(<g data-orchid-kind="petal"><circle r="1" data-orchid-stroke="edge"/></g>)")),
                    "unknown stroke role \"edge\""));
   EXPECT_TRUE(says(only(mm_drawing(R"(<circle id="c" r="1"/><use href="#c" x="5"/>)")), "<use> is not supported"));
+  EXPECT_TRUE(says(only(mm_drawing(R"(<circle id="c" r="1"/><svg><circle r="1"/></svg>)")), "nested <svg>"));
   EXPECT_TRUE(says(only(mm_drawing(R"(<g data-orchid-kind="petal"><g data-orchid-kind="sepal"/></g>)")),
                    "a component inside the component"));
 }
