@@ -13,6 +13,7 @@ struct ReadLimits {
   std::size_t max_components = budget::kComponents;
   std::size_t max_stroke_points = budget::kStrokePoints;  // of one stroke
   std::size_t max_operations = budget::kCommandOperations;  // of one file; the command's are checked again
+  std::size_t max_drawing_points = budget::kSvgPoints;      // an SVG's strokes, flattened, all together
 };
 
 }  // namespace orchid

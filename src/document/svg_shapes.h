@@ -26,7 +26,8 @@ struct SvgStroke {
 };
 
 // What flattening may spend: the points of one stroke (ReadLimits::max_stroke_points),
-// and what is left of the drawing's (budget::kSvgPoints), which each shape draws down.
+// and what is left of the drawing's (ReadLimits::max_drawing_points), which each shape
+// draws down.
 struct SvgShapeBudget {
   Units units = Units::Millimetres;  // for the canvas coordinates' range
   double tolerance = 0.01;           // canvas units

@@ -7,7 +7,6 @@
 #include <string>
 #include <string_view>
 
-#include "base/budget.h"
 #include "document/svg_orchid_attributes.h"
 #include "document/svg_style.h"
 #include "document/svg_transform.h"
@@ -60,7 +59,7 @@ class Walker {
     budget_.units = canvas.units;
     budget_.tolerance = canvas.tolerance;
     budget_.per_stroke = limits.max_stroke_points;
-    budget_.remaining = budget::kSvgPoints;
+    budget_.remaining = limits.max_drawing_points;
   }
 
   bool run(const Affine& to_canvas) {

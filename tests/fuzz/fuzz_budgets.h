@@ -14,6 +14,7 @@ namespace orchid::fuzz {
 inline ReadLimits read_limits() {
   ReadLimits limits;
   limits.max_stroke_points = 20000;
+  limits.max_drawing_points = 40000;
   return limits;
 }
 
