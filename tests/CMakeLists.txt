@@ -35,6 +35,9 @@ add_executable(orchid_tests
   document/read_operation_test.cpp
   document/read_document_test.cpp
   document/schema_test.cpp
+  document/svg_path_test.cpp
+  document/svg_transform_test.cpp
+  document/svg_length_test.cpp
   preprocess/outline_test.cpp
   cutout/lattice_test.cpp
   cutout/cutout_surface_test.cpp
@@ -122,7 +125,7 @@ add_test(NAME outputs COMMAND ${CMAKE_SOURCE_DIR}/tests/outputs_test.sh ${ORCHID
 
 # Every reader has a fuzz target; here its corpus (samples, known-bad inputs, past
 # crashes, goldens) is replayed on every test run, and scripts/fuzz runs it under libFuzzer.
-foreach(target fuzz_document fuzz_gltf fuzz_png fuzz_build)
+foreach(target fuzz_document fuzz_gltf fuzz_png fuzz_build fuzz_svg_path)
   add_executable(${target}_replay fuzz/${target}.cpp fuzz/replay_main.cpp)
   target_link_libraries(${target}_replay PRIVATE orchid)
   if(ORCHID_FUZZ)
@@ -135,6 +138,7 @@ endforeach()
 add_test(NAME fuzz_document_corpus COMMAND fuzz_document_replay ${CMAKE_SOURCE_DIR}/samples
          ${CMAKE_SOURCE_DIR}/tests/data/bad ${CMAKE_SOURCE_DIR}/tests/data/fuzz)
 add_test(NAME fuzz_gltf_corpus COMMAND fuzz_gltf_replay ${CMAKE_SOURCE_DIR}/golden ${CMAKE_SOURCE_DIR}/tests/data/hostile)
+add_test(NAME fuzz_svg_path_corpus COMMAND fuzz_svg_path_replay ${CMAKE_SOURCE_DIR}/tests/data/fuzz/svg_path)
 add_test(NAME fuzz_png_corpus COMMAND fuzz_png_replay ${CMAKE_SOURCE_DIR}/golden/renders ${CMAKE_SOURCE_DIR}/tests/data/hostile)
 add_test(NAME fuzz_build_corpus COMMAND fuzz_build_replay ${CMAKE_SOURCE_DIR}/samples
          ${CMAKE_SOURCE_DIR}/tests/data/bad ${CMAKE_SOURCE_DIR}/tests/data/fuzz ${CMAKE_SOURCE_DIR}/tests/data/budgets)

@@ -71,12 +71,17 @@ bool SvgFlattener::add(Vec2 q, std::size_t offset) {
     return svg_fail(error_, offset, "the path's coordinates are too large for the canvas");
   SvgSubpath& s = out_.back();
   if (!s.points.empty() && same_point(s.points.back(), q)) return true;
-  if (max_points_ != 0 && points_ >= max_points_)
-    return svg_fail(error_, offset, "the path flattens to more than " + std::to_string(max_points_) + " points");
+  // One point past the budget may stand for a moment: Z may drop it (it is the first
+  // again) or the next moveto may (it is a lone moveto). A second one is past for good.
+  if (max_points_ != 0 && points_ > max_points_) return over_budget();
   s.points.push_back(q);
   s.offsets.push_back(offset);
-  ++points_;
+  if (++points_ == max_points_ + 1) overrun_offset_ = offset;
   return true;
+}
+
+bool SvgFlattener::over_budget() {
+  return svg_fail(error_, overrun_offset_, "the path flattens to more than " + std::to_string(max_points_) + " points");
 }
 
 bool SvgFlattener::move_to(Vec2 p, std::size_t offset) {
@@ -151,6 +156,9 @@ void SvgFlattener::close() {
   }
 }
 
-void SvgFlattener::finish() { forget_lone_moveto(); }
+bool SvgFlattener::finish() {
+  forget_lone_moveto();
+  return max_points_ == 0 || points_ <= max_points_ || over_budget();
+}
 
 }  // namespace orchid

@@ -29,18 +29,21 @@ class SvgFlattener {
   bool arc_to(const SvgArcEndpoints& arc, std::size_t offset);
   // Z: the subpath is closed, its last point dropped when it is its first.
   void close();
-  // Drops the last subpath when it holds a moveto alone; call once after the last command.
-  void finish();
+  // Drops the last subpath when it holds a moveto alone, and checks the budget (which a
+  // point that Z or a moveto may drop can pass for a moment); call after the last command.
+  bool finish();
 
  private:
   bool add(Vec2 canvas_point, std::size_t offset);
   bool cubic(const Vec2 (&p)[4], double tolerance, int depth, std::size_t offset);
   void forget_lone_moveto();
+  bool over_budget();
 
   Affine to_canvas_;
   double tolerance_;
   std::size_t max_points_;
   std::size_t points_ = 0;  // in `out_`, over all subpaths
+  std::size_t overrun_offset_ = 0;  // the command of the point past the budget
   bool drawn_ = false;      // whether the last subpath has more than its moveto
   std::vector<SvgSubpath>& out_;
   SvgSyntaxError& error_;

@@ -55,7 +55,7 @@ bool read_group(SvgScanner& in, char command, std::size_t group_offset, int coun
     }
     if (!in.at_number())
       return svg_fail(error, group_offset, "'" + std::string(1, command) + "' needs " + std::to_string(count) +
-                                                 " numbers, found " + std::to_string(k));
+                                               (count == 1 ? " number, found " : " numbers, found ") + std::to_string(k));
     if (!in.number(n[k], error)) return false;
   }
   return true;
@@ -118,6 +118,8 @@ void close_subpath(PathState& s, SvgFlattener& f) {
 
 std::string not_a_command(SvgScanner& in) {
   if (in.at_number()) return "expected a path command before the number";
+  const char c = in.peek();
+  if (c == '.' || c == '+' || c == '-') return quoted_input(std::string_view(&c, 1)) + " does not start a number";
   return "path command " + quoted_input(in.text().substr(in.offset(), 1)) + " is not an SVG command";
 }
 
@@ -160,8 +162,7 @@ bool flatten_svg_path(std::string_view d, const Affine& to_canvas, const SvgFlat
       if (implied == 'm') implied = 'l';
     }
   }
-  f.finish();
-  return true;
+  return f.finish();
 }
 
 }  // namespace orchid

@@ -98,11 +98,12 @@ bool SvgScanner::number(double& value, SvgSyntaxError& error) {
   const std::string_view lexeme = text_.substr(digits, i - digits);
   double magnitude = 0;
   const auto [end, ec] = std::from_chars(lexeme.data(), lexeme.data() + lexeme.size(), magnitude);
-  if (ec == std::errc::result_out_of_range) {
-    if (decimal_magnitude(lexeme) > 0)
-      return svg_fail(error, start, "a number is too large (" + printable(text_.substr(start, i - start), 32) + ")");
-    magnitude = 0;  // an underflow: as near to zero as a double can tell
-  } else if (ec != std::errc{} || end != lexeme.data() + lexeme.size() || !std::isfinite(magnitude)) {
+  // from_chars calls an underflow (1e-999) out of range too: that one is as near zero as
+  // a double can tell, and only an overflow is refused.
+  const bool out_of_range = ec == std::errc::result_out_of_range;
+  if (out_of_range && decimal_magnitude(lexeme) <= 0) {
+    magnitude = 0;
+  } else if (out_of_range || ec != std::errc{} || end != lexeme.data() + lexeme.size() || !std::isfinite(magnitude)) {
     return svg_fail(error, start, "a number is too large (" + printable(text_.substr(start, i - start), 32) + ")");
   }
   value = negative ? -magnitude : magnitude;
