@@ -14,8 +14,12 @@
 //
 // Hostile input: the tolerance is raised to at least kRelativeTolerance of the curve's
 // own size (a tolerance of 1e-300 on a curve 1e6 across asks for nothing a double can
-// hold), subdivision stops at kMaxDepth, and every point is counted against the budget
-// as it is produced, so no path hangs or outgrows it.
+// hold) and kPrecision of its distance from the origin (at 1e15 a double cannot tell
+// points 0.1 apart, and same_point() takes points nearer than kPrecision / 10 of that
+// for one, so that every step of a curve is a point the budget counts: no path of
+// curves too small for their place costs work without points). Subdivision stops at
+// kMaxDepth, and every point is counted against the budget as it is produced, so no
+// path hangs or outgrows it.
 #include "document/svg_flatten.h"
 
 #include <algorithm>
@@ -31,6 +35,8 @@ namespace {
 // The finest tolerance, relative to a curve's size (its control points' extent, or the
 // canvas ellipse's larger semi-axis).
 constexpr double kRelativeTolerance = 1e-8;
+// The finest tolerance, relative to a curve's distance from the canvas origin.
+constexpr double kPrecision = 1e-9;
 // At most 2^kMaxDepth chords a Bézier; with the tolerance above, never reached by a
 // curve whose hull shrinks as subdivision expects (4 times a level).
 constexpr int kMaxDepth = 18;
@@ -44,9 +50,11 @@ double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
 
 // Whether two canvas points are one: equal, or apart by no more than rounding leaves
 // after a relative path returns to where it began.
+double magnitude(Vec2 p) { return std::max(std::fabs(p.x), std::fabs(p.y)); }
+
 bool same_point(Vec2 a, Vec2 b) {
-  const double scale = std::max({1.0, std::fabs(a.x), std::fabs(a.y)});
-  return std::fabs(a.x - b.x) <= 1e-10 * scale && std::fabs(a.y - b.y) <= 1e-10 * scale;
+  const double eps = kPrecision / 10 * std::max(1.0, magnitude(a));
+  return std::fabs(a.x - b.x) <= eps && std::fabs(a.y - b.y) <= eps;
 }
 
 }  // namespace
@@ -105,10 +113,15 @@ bool SvgFlattener::cubic_to(Vec2 from, Vec2 c1, Vec2 c2, Vec2 p, std::size_t off
   drawn_ = true;
   const Vec2 q[4] = {to_canvas_.apply(from), to_canvas_.apply(c1), to_canvas_.apply(c2), to_canvas_.apply(p)};
   Box2 box;
-  for (const Vec2& v : q) box.add(v);
+  double far = 0;
+  for (const Vec2& v : q) {
+    box.add(v);
+    far = std::max(far, magnitude(v));
+  }
   const double size = std::max(box.size().x, box.size().y);
   if (!std::isfinite(size)) return svg_fail(error_, offset, "the path's coordinates are too large for the canvas");
-  if (!cubic(q, std::fmax(tolerance_, kRelativeTolerance * size), 0, offset)) return false;
+  const double tolerance = std::fmax(tolerance_, std::fmax(kRelativeTolerance * size, kPrecision * far));
+  if (!cubic(q, tolerance, 0, offset)) return false;
   return add(q[3], offset);
 }
 
@@ -134,7 +147,8 @@ bool SvgFlattener::arc_to(const SvgArcEndpoints& arc, std::size_t offset) {
   // L: the unit circle onto the canvas ellipse.
   const Affine unit{e.cos_phi * e.rx, e.sin_phi * e.rx, -e.sin_phi * e.ry, e.cos_phi * e.ry, 0, 0};
   const double stretch = (to_canvas_ * unit).max_scale();
-  const double ratio = std::clamp(tolerance_ / stretch, kRelativeTolerance, 2.0);
+  const double far = magnitude(to_canvas_.apply(e.centre)) + stretch;
+  const double ratio = std::clamp(std::fmax(tolerance_, kPrecision * far) / stretch, kRelativeTolerance, 2.0);
   const double step = 2 * std::acos(1 - (std::isfinite(ratio) ? ratio : 2.0));
   const double n = std::ceil(std::fabs(e.dtheta) / step);
   const auto count = static_cast<std::size_t>(std::clamp(n, 1.0, 1e7));

@@ -506,6 +506,20 @@ TEST(SvgPath, AHopelessToleranceIsRaisedToWhatADoubleCanHold) {
   }
 }
 
+TEST(SvgPath, CurvesTooSmallForTheirPlaceCostNoWorkWithoutPoints) {
+  // At 1e15 a double cannot tell points 1e5 apart from one (same_point), so these curves
+  // flatten to nothing new: each must cost a step or two, not thousands (it took 48 s).
+  for (const char* curve : {"a1e5 1e5 0 0 1 1e5 0a1e5 1e5 0 0 1 -1e5 0", "c1e5 1e5 -1e5 1e5 1 0c1e5 1e5 -1e5 1e5 -1 0"}) {
+    std::string d = "M 1e15 1e15";
+    for (int i = 0; i < 50000; ++i) d += curve;
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<SvgSubpath> out;
+    SvgSyntaxError error;
+    flatten_svg_path(d, {}, {1e-300, 100000}, out, error);
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1)) << curve;
+  }
+}
+
 TEST(SvgPath, TheSameDataGivesTheSamePoints) {
   const char* d = "m 10,20 c 5,-5 10,5 15,0 a 5,5 0 1 1 -15,0 z";
   const auto a = flatten(d, 0.003, {2, 1, -1, 3, 5, 5}), b = flatten(d, 0.003, {2, 1, -1, 3, 5, 5});
