@@ -41,11 +41,13 @@ constexpr double kPrecision = 1e-9;
 // curve whose hull shrinks as subdivision expects (4 times a level).
 constexpr int kMaxDepth = 18;
 
-double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
+// The squared distance from p to the segment ab (no square root: it is compared only).
+double distance2_to_segment(Vec2 p, Vec2 a, Vec2 b) {
   const Vec2 ab = b - a;
   const double len2 = dot(ab, ab);
   const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return distance(p, a + ab * t);
+  const Vec2 d = p - (a + ab * t);
+  return dot(d, d);
 }
 
 // Whether two canvas points are one: equal, or apart by no more than rounding leaves
@@ -121,21 +123,27 @@ bool SvgFlattener::cubic_to(Vec2 from, Vec2 c1, Vec2 c2, Vec2 p, std::size_t off
   const double size = std::max(box.size().x, box.size().y);
   if (!std::isfinite(size)) return svg_fail(error_, offset, "the path's coordinates are too large for the canvas");
   const double tolerance = std::fmax(tolerance_, std::fmax(kRelativeTolerance * size, kPrecision * far));
-  if (!cubic(q, tolerance, 0, offset)) return false;
+  // No point of the curve is farther from its chord than the diagonal of its box.
+  if (!(size * M_SQRT2 > tolerance)) return add(q[3], offset);
+  // Subdivided about q[0] in units of `size`, so that no squared distance overflows.
+  const CubicFrame frame{q[0], size, (tolerance / size) * (tolerance / size), offset};
+  const double inv = 1 / size;
+  const Vec2 local[4] = {{0, 0}, (q[1] - q[0]) * inv, (q[2] - q[0]) * inv, (q[3] - q[0]) * inv};
+  if (!cubic(local, frame, 0)) return false;
   return add(q[3], offset);
 }
 
-// Adds the points of cubic `p` after its first, but for its last (the caller's).
-bool SvgFlattener::cubic(const Vec2 (&p)[4], double tolerance, int depth, std::size_t offset) {
-  const bool flat = distance_to_segment(p[1], p[0], p[3]) <= tolerance &&
-                    distance_to_segment(p[2], p[0], p[3]) <= tolerance;
+// Adds the points of cubic `p` (in `frame`'s units) after its first, but for its last.
+bool SvgFlattener::cubic(const Vec2 (&p)[4], const CubicFrame& frame, int depth) {
+  const bool flat = distance2_to_segment(p[1], p[0], p[3]) <= frame.tolerance2 &&
+                    distance2_to_segment(p[2], p[0], p[3]) <= frame.tolerance2;
   if (flat || depth >= kMaxDepth) return true;
   // de Casteljau at t = 1/2.
   const Vec2 p01 = (p[0] + p[1]) * 0.5, p12 = (p[1] + p[2]) * 0.5, p23 = (p[2] + p[3]) * 0.5;
   const Vec2 p012 = (p01 + p12) * 0.5, p123 = (p12 + p23) * 0.5, mid = (p012 + p123) * 0.5;
   const Vec2 left[4] = {p[0], p01, p012, mid}, right[4] = {mid, p123, p23, p[3]};
-  return cubic(left, tolerance, depth + 1, offset) && add(mid, offset) &&
-         cubic(right, tolerance, depth + 1, offset);
+  return cubic(left, frame, depth + 1) && add(frame.origin + mid * frame.size, frame.offset) &&
+         cubic(right, frame, depth + 1);
 }
 
 bool SvgFlattener::arc_to(const SvgArcEndpoints& arc, std::size_t offset) {

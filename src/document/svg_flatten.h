@@ -35,7 +35,13 @@ class SvgFlattener {
 
  private:
   bool add(Vec2 canvas_point, std::size_t offset);
-  bool cubic(const Vec2 (&p)[4], double tolerance, int depth, std::size_t offset);
+  // A cubic's subdivision works about `origin` in units of `size`.
+  struct CubicFrame {
+    Vec2 origin;
+    double size, tolerance2;  // the tolerance squared, in those units
+    std::size_t offset;
+  };
+  bool cubic(const Vec2 (&p)[4], const CubicFrame& frame, int depth);
   void forget_lone_moveto();
   bool over_budget();
 

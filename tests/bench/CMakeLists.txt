@@ -8,6 +8,7 @@ add_executable(orchid_bench
   labellum_bench.cpp
   flower_bench.cpp
   json_tree_bench.cpp
+  svg_path_bench.cpp
 )
 target_link_libraries(orchid_bench PRIVATE orchid benchmark::benchmark_main)
 target_compile_definitions(orchid_bench PRIVATE ORCHID_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -491,7 +491,8 @@ TEST(SvgPath, AMillionTinyArcsStopAtTheBudgetQuickly) {
 TEST(SvgPath, AHopelessToleranceIsRaisedToWhatADoubleCanHold) {
   // A huge arc and a huge cubic at a tolerance of 1e-300, with no budget: bounded work.
   for (const char* d : {"M 0 0 A 1e300 1e300 0 0 1 1e300 1e300", "M 0 0 A 1e6 1e6 0 1 1 1 0",
-                        "M 0 0 C 1e6 1e6 -1e6 1e6 1 0", "M 0 0 Q 1e300 1e300 1e300 0"}) {
+                        "M 0 0 C 1e6 1e6 -1e6 1e6 1 0", "M 0 0 Q 1e300 1e300 1e300 0",
+                        "M 0 0 C 1e160 1e160 -1e160 1e160 1 0"}) {
     SCOPED_TRACE(d);
     std::vector<SvgSubpath> out;
     SvgSyntaxError error;
@@ -501,7 +502,7 @@ TEST(SvgPath, AHopelessToleranceIsRaisedToWhatADoubleCanHold) {
     std::size_t points = 0;
     for (const auto& s : out) points += s.points.size();
     if (ok) {
-      EXPECT_LT(points, 300000u);
+      EXPECT_LT(points, 50000u);  // about 1e4 at the relative floor; 2^18 if subdivision ran to its depth
     }
   }
 }
