@@ -50,10 +50,10 @@ double distance2_to_segment(Vec2 p, Vec2 a, Vec2 b) {
   return dot(d, d);
 }
 
-// Whether two canvas points are one: equal, or apart by no more than rounding leaves
-// after a relative path returns to where it began.
 double magnitude(Vec2 p) { return std::max(std::fabs(p.x), std::fabs(p.y)); }
 
+// Whether two canvas points are one: equal, or apart by no more than rounding leaves
+// after a relative path returns to where it began.
 bool same_point(Vec2 a, Vec2 b) {
   const double eps = kPrecision / 10 * std::max(1.0, magnitude(a));
   return std::fabs(a.x - b.x) <= eps && std::fabs(a.y - b.y) <= eps;
@@ -158,8 +158,9 @@ bool SvgFlattener::arc_to(const SvgArcEndpoints& arc, std::size_t offset) {
   const double far = magnitude(to_canvas_.apply(e.centre)) + stretch;
   const double ratio = std::clamp(std::fmax(tolerance_, kPrecision * far) / stretch, kRelativeTolerance, 2.0);
   const double step = 2 * std::acos(1 - (std::isfinite(ratio) ? ratio : 2.0));
+  // At most 2 pi / 2 acos(1 - kRelativeTolerance), about 22 000 chords.
   const double n = std::ceil(std::fabs(e.dtheta) / step);
-  const auto count = static_cast<std::size_t>(std::clamp(n, 1.0, 1e7));
+  const auto count = static_cast<std::size_t>(std::clamp(n, 1.0, 1e6));
   for (std::size_t i = 1; i < count; ++i) {
     const double t = e.theta1 + e.dtheta * (static_cast<double>(i) / static_cast<double>(count));
     if (!add(to_canvas_.apply(e.at(t)), offset)) return false;
