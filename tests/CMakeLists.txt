@@ -38,6 +38,8 @@ add_executable(orchid_tests
   document/svg_path_test.cpp
   document/svg_transform_test.cpp
   document/svg_length_test.cpp
+  document/svg_scanner_test.cpp
+  document/svg_arc_test.cpp
   preprocess/outline_test.cpp
   cutout/lattice_test.cpp
   cutout/cutout_surface_test.cpp
