@@ -10,7 +10,6 @@
 #include <cctype>
 #include <string>
 
-#include "base/quote.h"
 #include "document/svg_flatten.h"
 #include "document/svg_scanner.h"
 
@@ -119,8 +118,8 @@ void close_subpath(PathState& s, SvgFlattener& f) {
 std::string not_a_command(SvgScanner& in) {
   if (in.at_number()) return "expected a path command before the number";
   const char c = in.peek();
-  if (c == '.' || c == '+' || c == '-') return quoted_input(std::string_view(&c, 1)) + " does not start a number";
-  return "path command " + quoted_input(in.text().substr(in.offset(), 1)) + " is not an SVG command";
+  if (c == '.' || c == '+' || c == '-') return in.quoted_char() + " does not start a number";
+  return "path command " + in.quoted_char() + " is not an SVG command";
 }
 
 }  // namespace
@@ -139,8 +138,7 @@ bool flatten_svg_path(std::string_view d, const Affine& to_canvas, const SvgFlat
     const int count = argument_count(command);
     if (count < 0) return svg_fail(error, command_offset, not_a_command(in));
     if (s.previous == 0 && command != 'M' && command != 'm')
-      return svg_fail(error, command_offset, "path data must begin with 'M' or 'm', not " +
-                                                 quoted_input(d.substr(command_offset, 1)));
+      return svg_fail(error, command_offset, "path data must begin with 'M' or 'm', not " + in.quoted_char());
     in.advance();
     in.skip_space();
     if (count == 0) {

@@ -22,7 +22,11 @@ struct SvgSubpath {
 };
 
 struct SvgFlattenOptions {
-  double tolerance = 0.01;      // the most a chord may stray from its curve, in canvas units
+  // The most a chord may stray from its curve, in canvas units (both ways: no point of the
+  // curve is farther from the polyline, no point of the polyline farther from the curve).
+  // Raised where a double cannot hold it: to 1e-8 of a curve's size and 1e-9 of its
+  // distance from the canvas origin.
+  double tolerance = 0.01;
   std::size_t max_points = 0;   // over all subpaths; 0 = no limit. Past it: an error, not a cut
 };
 

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "base/quote.h"
+#include "base/utf8.h"
 
 namespace orchid {
 
@@ -64,6 +65,11 @@ bool SvgScanner::skip_separator() {
   return true;
 }
 
+std::string SvgScanner::quoted_char() const {
+  if (at_end()) return "the end";
+  return quoted_input(text_.substr(pos_, utf8_char_at(text_, pos_).size));
+}
+
 bool SvgScanner::at_number() const {
   std::size_t i = pos_;
   if (i < text_.size() && (text_[i] == '+' || text_[i] == '-')) ++i;
@@ -73,8 +79,7 @@ bool SvgScanner::at_number() const {
 
 bool SvgScanner::number(double& value, SvgSyntaxError& error) {
   if (!at_number()) {
-    if (at_end()) return svg_fail(error, pos_, "expected a number, found the end");
-    return svg_fail(error, pos_, "expected a number, found " + quoted_input(text_.substr(pos_, 1)));
+    return svg_fail(error, pos_, "expected a number, found " + quoted_char());
   }
   const std::size_t start = pos_;
   std::size_t i = pos_;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <string_view>
 
 #include "document/svg_syntax.h"
@@ -31,6 +32,9 @@ class SvgScanner {
   bool skip_separator();
   // Whether a number starts at the cursor: a sign, a digit, or '.' then a digit.
   bool at_number() const;
+
+  // The character at the cursor (a whole UTF-8 sequence), quoted for a message.
+  std::string quoted_char() const;
 
   // Reads a number at the cursor (no white space is skipped). false with `error` set when
   // no number starts here or its value is not finite; the cursor then stays put.

@@ -90,7 +90,7 @@ std::optional<Affine> parse_svg_transform(std::string_view text, SvgSyntaxError&
     for (const TransformKind& k : kKinds)
       if (k.name == name) kind = &k;
     if (!kind) {
-      svg_fail(error, name_offset, name.empty() ? "expected a transform, found " + quoted_input(text.substr(name_offset, 1))
+      svg_fail(error, name_offset, name.empty() ? "expected a transform, found " + in.quoted_char()
                                                 : quoted_input(name) + " is not an SVG transform");
       return std::nullopt;
     }

@@ -427,6 +427,7 @@ TEST(SvgPath, ErrorsNameTheOffendingCommandOrNumberAndItsOffset) {
   const ErrorCase cases[] = {
       {"M 0 0 X 1", 6, "path command 'X' is not an SVG command"},
       {"M 0 0 L 1 1 \xff", 12, "path command '\\xff' is not an SVG command"},
+      {"M 0 0 L 1 1 \xc3\xa9", 12, "path command '\xc3\xa9' is not an SVG command"},  // U+00E9, whole
       {"M0 0 A 1 1 0 2 1 3 3", 13, "arc flag must be 0 or 1"},
       {"M0 0 a1 1 0 1-1 3 3", 13, "arc flag must be 0 or 1"},
       {"M0 0 A 1 1 0 1", 5, "'A' needs 7 numbers, found 4"},
