@@ -415,6 +415,35 @@ TEST(SvgPath, InkscapesRectanglesAndSmoothQuadraticsHitTheirKeyPoints) {
   EXPECT_TRUE(has_point(e[0].points, {20, 20}));
 }
 
+TEST(SvgPath, BoundingBoxesAgreeWithInkscapes) {
+  // x, y, width, height as `inkscape t.svg --query-all` (Inkscape 1.2.2, lib2geom inside)
+  // printed them for each path drawn with no stroke; its figures have 6 digits.
+  const struct {
+    const char* d;
+    double x, y, w, h;
+  } cases[] = {
+      {"m 10,20 c 5,-5 10,5 15,0 a 5,5 0 1 1 -15,0 z", 10, 18.5566, 15, 8.94338},
+      {"M 0 0 A 10 5 30 1 1 20 10", 0, -2.43481, 20.1319, 12.4348},
+      {"M0 0a5 5 0 1110 0 5 5 0 00-10 0", 0, -5, 10, 5},
+      {"m 100,100 q 10,-20 20,0 t 20,0 t 20,0", 100, 90, 60, 20},
+      {"M 0 0 C 0 10 10 10 10 0 S 20 -10 20 0 s 5 5 10 0", 0, -7.5, 30, 15},
+      {"m 40,30 a 20,10 0 0 1 -20,10 20,10 0 0 1 -20,-10 20,10 0 0 1 20,-10 20,10 0 0 1 20,10 z", 0, 20, 40, 20},
+      {"M 5 5 A 1 2 45 0 0 30 40 L 50 0 A 30 10 -20 1 0 5 5 Z", -16.1573, -17.1428, 77.871, 73.3001},
+      {"M 0 0 h 10 v 10 H 0 V 5 l 3 -2 Q 5 30 8 2 T 20 20", 0, -8.59459, 20, 28.5946},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.d);
+    Box2 box;
+    for (const SvgSubpath& s : flatten(c.d, 1e-5))
+      for (const Vec2& p : s.points) box.add(p);
+    const double eps = 1e-4 * std::max(1.0, std::max(c.w, c.h));
+    EXPECT_NEAR(box.lo.x, c.x, eps);
+    EXPECT_NEAR(box.lo.y, c.y, eps);
+    EXPECT_NEAR(box.size().x, c.w, eps);
+    EXPECT_NEAR(box.size().y, c.h, eps);
+  }
+}
+
 // ---------------------------------------------------------------- errors
 
 struct ErrorCase {
