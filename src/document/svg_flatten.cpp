@@ -14,8 +14,12 @@
 //
 // Hostile input: the tolerance is raised to at least kRelativeTolerance of the curve's
 // own size (a tolerance of 1e-300 on a curve 1e6 across asks for nothing a double can
-// hold), subdivision stops at kMaxDepth, and every point is counted against the budget
-// as it is produced, so no path hangs or outgrows it.
+// hold) and kPrecision of its distance from the origin (at 1e15 a double cannot tell
+// points 0.1 apart, and same_point() takes points nearer than kPrecision / 10 of that
+// for one, so that every step of a curve is a point the budget counts: no path of
+// curves too small for their place costs work without points). Subdivision stops at
+// kMaxDepth, and every point is counted against the budget as it is produced, so no
+// path hangs or outgrows it.
 #include "document/svg_flatten.h"
 
 #include <algorithm>
@@ -31,22 +35,28 @@ namespace {
 // The finest tolerance, relative to a curve's size (its control points' extent, or the
 // canvas ellipse's larger semi-axis).
 constexpr double kRelativeTolerance = 1e-8;
+// The finest tolerance, relative to a curve's distance from the canvas origin.
+constexpr double kPrecision = 1e-9;
 // At most 2^kMaxDepth chords a Bézier; with the tolerance above, never reached by a
 // curve whose hull shrinks as subdivision expects (4 times a level).
 constexpr int kMaxDepth = 18;
 
-double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
+// The squared distance from p to the segment ab (no square root: it is compared only).
+double distance2_to_segment(Vec2 p, Vec2 a, Vec2 b) {
   const Vec2 ab = b - a;
   const double len2 = dot(ab, ab);
   const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return distance(p, a + ab * t);
+  const Vec2 d = p - (a + ab * t);
+  return dot(d, d);
 }
+
+double magnitude(Vec2 p) { return std::max(std::fabs(p.x), std::fabs(p.y)); }
 
 // Whether two canvas points are one: equal, or apart by no more than rounding leaves
 // after a relative path returns to where it began.
 bool same_point(Vec2 a, Vec2 b) {
-  const double scale = std::max({1.0, std::fabs(a.x), std::fabs(a.y)});
-  return std::fabs(a.x - b.x) <= 1e-10 * scale && std::fabs(a.y - b.y) <= 1e-10 * scale;
+  const double eps = kPrecision / 10 * std::max(1.0, magnitude(a));
+  return std::fabs(a.x - b.x) <= eps && std::fabs(a.y - b.y) <= eps;
 }
 
 }  // namespace
@@ -71,12 +81,17 @@ bool SvgFlattener::add(Vec2 q, std::size_t offset) {
     return svg_fail(error_, offset, "the path's coordinates are too large for the canvas");
   SvgSubpath& s = out_.back();
   if (!s.points.empty() && same_point(s.points.back(), q)) return true;
-  if (max_points_ != 0 && points_ >= max_points_)
-    return svg_fail(error_, offset, "the path flattens to more than " + std::to_string(max_points_) + " points");
+  // One point past the budget may stand for a moment: Z may drop it (it is the first
+  // again) or the next moveto may (it is a lone moveto). A second one is past for good.
+  if (max_points_ != 0 && points_ > max_points_) return over_budget();
   s.points.push_back(q);
   s.offsets.push_back(offset);
-  ++points_;
+  if (++points_ == max_points_ + 1) overrun_offset_ = offset;
   return true;
+}
+
+bool SvgFlattener::over_budget() {
+  return svg_fail(error_, overrun_offset_, "the path flattens to more than " + std::to_string(max_points_) + " points");
 }
 
 bool SvgFlattener::move_to(Vec2 p, std::size_t offset) {
@@ -100,24 +115,35 @@ bool SvgFlattener::cubic_to(Vec2 from, Vec2 c1, Vec2 c2, Vec2 p, std::size_t off
   drawn_ = true;
   const Vec2 q[4] = {to_canvas_.apply(from), to_canvas_.apply(c1), to_canvas_.apply(c2), to_canvas_.apply(p)};
   Box2 box;
-  for (const Vec2& v : q) box.add(v);
+  double far = 0;
+  for (const Vec2& v : q) {
+    box.add(v);
+    far = std::max(far, magnitude(v));
+  }
   const double size = std::max(box.size().x, box.size().y);
   if (!std::isfinite(size)) return svg_fail(error_, offset, "the path's coordinates are too large for the canvas");
-  if (!cubic(q, std::fmax(tolerance_, kRelativeTolerance * size), 0, offset)) return false;
+  const double tolerance = std::fmax(tolerance_, std::fmax(kRelativeTolerance * size, kPrecision * far));
+  // No point of the curve is farther from its chord than the diagonal of its box.
+  if (!(size * M_SQRT2 > tolerance)) return add(q[3], offset);
+  // Subdivided about q[0] in units of `size`, so that no squared distance overflows.
+  const CubicFrame frame{q[0], size, (tolerance / size) * (tolerance / size), offset};
+  const double inv = 1 / size;
+  const Vec2 local[4] = {{0, 0}, (q[1] - q[0]) * inv, (q[2] - q[0]) * inv, (q[3] - q[0]) * inv};
+  if (!cubic(local, frame, 0)) return false;
   return add(q[3], offset);
 }
 
-// Adds the points of cubic `p` after its first, but for its last (the caller's).
-bool SvgFlattener::cubic(const Vec2 (&p)[4], double tolerance, int depth, std::size_t offset) {
-  const bool flat = distance_to_segment(p[1], p[0], p[3]) <= tolerance &&
-                    distance_to_segment(p[2], p[0], p[3]) <= tolerance;
+// Adds the points of cubic `p` (in `frame`'s units) after its first, but for its last.
+bool SvgFlattener::cubic(const Vec2 (&p)[4], const CubicFrame& frame, int depth) {
+  const bool flat = distance2_to_segment(p[1], p[0], p[3]) <= frame.tolerance2 &&
+                    distance2_to_segment(p[2], p[0], p[3]) <= frame.tolerance2;
   if (flat || depth >= kMaxDepth) return true;
   // de Casteljau at t = 1/2.
   const Vec2 p01 = (p[0] + p[1]) * 0.5, p12 = (p[1] + p[2]) * 0.5, p23 = (p[2] + p[3]) * 0.5;
   const Vec2 p012 = (p01 + p12) * 0.5, p123 = (p12 + p23) * 0.5, mid = (p012 + p123) * 0.5;
   const Vec2 left[4] = {p[0], p01, p012, mid}, right[4] = {mid, p123, p23, p[3]};
-  return cubic(left, tolerance, depth + 1, offset) && add(mid, offset) &&
-         cubic(right, tolerance, depth + 1, offset);
+  return cubic(left, frame, depth + 1) && add(frame.origin + mid * frame.size, frame.offset) &&
+         cubic(right, frame, depth + 1);
 }
 
 bool SvgFlattener::arc_to(const SvgArcEndpoints& arc, std::size_t offset) {
@@ -129,10 +155,12 @@ bool SvgFlattener::arc_to(const SvgArcEndpoints& arc, std::size_t offset) {
   // L: the unit circle onto the canvas ellipse.
   const Affine unit{e.cos_phi * e.rx, e.sin_phi * e.rx, -e.sin_phi * e.ry, e.cos_phi * e.ry, 0, 0};
   const double stretch = (to_canvas_ * unit).max_scale();
-  const double ratio = std::clamp(tolerance_ / stretch, kRelativeTolerance, 2.0);
+  const double far = magnitude(to_canvas_.apply(e.centre)) + stretch;
+  const double ratio = std::clamp(std::fmax(tolerance_, kPrecision * far) / stretch, kRelativeTolerance, 2.0);
   const double step = 2 * std::acos(1 - (std::isfinite(ratio) ? ratio : 2.0));
+  // At most 2 pi / 2 acos(1 - kRelativeTolerance), about 22 000 chords.
   const double n = std::ceil(std::fabs(e.dtheta) / step);
-  const auto count = static_cast<std::size_t>(std::clamp(n, 1.0, 1e7));
+  const auto count = static_cast<std::size_t>(std::clamp(n, 1.0, 1e6));
   for (std::size_t i = 1; i < count; ++i) {
     const double t = e.theta1 + e.dtheta * (static_cast<double>(i) / static_cast<double>(count));
     if (!add(to_canvas_.apply(e.at(t)), offset)) return false;
@@ -151,6 +179,9 @@ void SvgFlattener::close() {
   }
 }
 
-void SvgFlattener::finish() { forget_lone_moveto(); }
+bool SvgFlattener::finish() {
+  forget_lone_moveto();
+  return max_points_ == 0 || points_ <= max_points_ || over_budget();
+}
 
 }  // namespace orchid

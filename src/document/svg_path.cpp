@@ -10,7 +10,6 @@
 #include <cctype>
 #include <string>
 
-#include "base/quote.h"
 #include "document/svg_flatten.h"
 #include "document/svg_scanner.h"
 
@@ -55,7 +54,7 @@ bool read_group(SvgScanner& in, char command, std::size_t group_offset, int coun
     }
     if (!in.at_number())
       return svg_fail(error, group_offset, "'" + std::string(1, command) + "' needs " + std::to_string(count) +
-                                                 " numbers, found " + std::to_string(k));
+                                               (count == 1 ? " number, found " : " numbers, found ") + std::to_string(k));
     if (!in.number(n[k], error)) return false;
   }
   return true;
@@ -118,7 +117,9 @@ void close_subpath(PathState& s, SvgFlattener& f) {
 
 std::string not_a_command(SvgScanner& in) {
   if (in.at_number()) return "expected a path command before the number";
-  return "path command " + quoted_input(in.text().substr(in.offset(), 1)) + " is not an SVG command";
+  const char c = in.peek();
+  if (c == '.' || c == '+' || c == '-') return in.quoted_char() + " does not start a number";
+  return "path command " + in.quoted_char() + " is not an SVG command";
 }
 
 }  // namespace
@@ -137,8 +138,7 @@ bool flatten_svg_path(std::string_view d, const Affine& to_canvas, const SvgFlat
     const int count = argument_count(command);
     if (count < 0) return svg_fail(error, command_offset, not_a_command(in));
     if (s.previous == 0 && command != 'M' && command != 'm')
-      return svg_fail(error, command_offset, "path data must begin with 'M' or 'm', not " +
-                                                 quoted_input(d.substr(command_offset, 1)));
+      return svg_fail(error, command_offset, "path data must begin with 'M' or 'm', not " + in.quoted_char());
     in.advance();
     in.skip_space();
     if (count == 0) {
@@ -160,8 +160,7 @@ bool flatten_svg_path(std::string_view d, const Affine& to_canvas, const SvgFlat
       if (implied == 'm') implied = 'l';
     }
   }
-  f.finish();
-  return true;
+  return f.finish();
 }
 
 }  // namespace orchid
