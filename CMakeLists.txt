@@ -48,6 +48,7 @@ add_executable(orchidc
   cli/render.cpp
   cli/analyze.cpp
   cli/compare.cpp
+  cli/convert.cpp
   cli/schema.cpp
   cli/load_flower.cpp
   cli/outputs.cpp

@@ -42,6 +42,12 @@ struct CompareArgs {
 };
 int run_compare(const CompareArgs& args);
 
+struct ConvertArgs {
+  std::string input, output;
+  std::vector<std::string> ops;
+};
+int run_convert(const ConvertArgs& args);
+
 int run_schema();
 
 }  // namespace orchid::cli

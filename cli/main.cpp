@@ -125,6 +125,28 @@ void add_compare(CLI::App& app, int& exit_code) {
   cmd->callback([args, &exit_code] { exit_code = run_compare(*args); });
 }
 
+void add_convert(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<ConvertArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "convert",
+      "Write IN, an orchid document, in the other form, so that a drawing can be refined in\n"
+      "Inkscape or in a text editor and built either way (both give the same flower):\n"
+      "  .svg   an Inkscape drawing: a layer for each kind (sepals, petals, labellum, column,\n"
+      "         cutouts), each component a group with its id and data-orchid-* fields, its\n"
+      "         strokes as paths (data-orchid-stroke: outline, axis, left, right, profile), the\n"
+      "         operations in <metadata>; one SVG user unit is one document unit, y down\n"
+      "  .json  an orchid/1 document, from an SVG drawing or a JSON one (tidied)\n"
+      "IN is JSON or SVG. --ops files' operations are appended to the document's. OUT is\n"
+      "written whole or not at all, and never over IN.\n\n"
+      "Examples:\n  orchidc convert samples/cutout-flower.json -o flower.svg     # then open it in Inkscape\n"
+      "  orchidc convert flower.svg -o flower.json\n"
+      "  orchidc build flower.svg -o flower.glb                        # the same glTF as flower.json's");
+  cmd->add_option("IN", args->input, "the orchid document to convert (JSON or SVG)")->required();
+  cmd->add_option("-o,--output", args->output, "the file to write: .json or .svg")->required();
+  add_ops_option(cmd, args->ops);
+  cmd->callback([args, &exit_code] { exit_code = run_convert(*args); });
+}
+
 void add_schema(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "schema",
@@ -141,6 +163,7 @@ const char* const kAbout =
     "  orchidc render samples/cutout-flower.json -o flower.png --view front\n"
     "  orchidc analyze samples/cutouts/mitten.json -o mitten.svg\n"
     "  orchidc compare expected.png actual.png\n"
+    "  orchidc convert samples/cutout-flower.json -o flower.svg   (and back: -o flower.json)\n"
     "  orchidc check samples/cutouts/mitten.json\n\n"
     "Exit codes: 0 success, 1 compare found a difference, 64 bad command line, 65 bad input\n"
     "data (each problem printed as FILE:LINE:COL: error: ...), 66 input cannot be opened,\n"
@@ -202,6 +225,7 @@ int main(int argc, char** argv) {
   add_render(app, exit_code);
   add_analyze(app, exit_code);
   add_compare(app, exit_code);
+  add_convert(app, exit_code);
   add_schema(app, exit_code);
 
   // CLI11 would say only "A subcommand is required" for a misspelt one.
@@ -213,7 +237,7 @@ int main(int argc, char** argv) {
     }
   };
   if (argc > 1 && argv[1][0] != '-' && !is_command(argv[1])) {
-    std::fprintf(stderr, "orchidc: error: unknown command %s (the commands are build, check, render, analyze, compare and schema; "
+    std::fprintf(stderr, "orchidc: error: unknown command %s (the commands are build, check, render, analyze, compare, convert and schema; "
                          "see orchidc --help)\n", orchid::quoted_input(argv[1]).c_str());
     return kUsage;
   }

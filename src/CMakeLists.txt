@@ -62,6 +62,14 @@ orchid_stage(document SOURCES
 target_include_directories(orchid_document PRIVATE ${ORCHID_GENERATED}/schema)  # schema_text.inc
 target_link_libraries(orchid_document PRIVATE nlohmann_json::nlohmann_json)  # json_tree.cpp only
 
+# Documents written back: orchid/1 JSON and Inkscape SVG (`orchidc convert`).
+orchid_stage(convert SOURCES
+  convert/json_format.cpp
+  convert/write_operation.cpp
+  convert/write_json.cpp
+  convert/write_svg.cpp
+  DEPENDS base geometry document)
+
 orchid_stage(preprocess SOURCES preprocess/outline.cpp DEPENDS geometry cgal)
 
 orchid_stage(cutout SOURCES
@@ -153,7 +161,7 @@ orchid_stage(compare SOURCES compare/mesh_compare.cpp DEPENDS export)
 
 # The whole library, for the executable, the tests and the benchmarks.
 add_library(orchid INTERFACE)
-target_link_libraries(orchid INTERFACE orchid_compare orchid_render orchid_export orchid_imaging)
+target_link_libraries(orchid INTERFACE orchid_compare orchid_render orchid_export orchid_imaging orchid_convert)
 
 # The image module: the only code that links OpenImageIO, dlopen'ed by orchidc when an
 # image is first touched, so that a build to .glb or .pov never pays OpenImageIO's start-up.

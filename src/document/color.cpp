@@ -28,4 +28,17 @@ std::optional<Color> color_from_hex(const std::string& hex) {
   return Color{channel(0), channel(1), channel(2)};
 }
 
+std::string color_to_hex(const Color& c) {
+  static const char* const digits = "0123456789abcdef";
+  std::string hex = "#";
+  for (double linear : {c.r, c.g, c.b}) {
+    int best = 0;
+    for (int v = 1; v < 256; ++v)
+      if (std::fabs(srgb_to_linear(v / 255.0) - linear) < std::fabs(srgb_to_linear(best / 255.0) - linear)) best = v;
+    hex += digits[best / 16];
+    hex += digits[best % 16];
+  }
+  return hex;
+}
+
 }  // namespace orchid

@@ -19,4 +19,8 @@ double srgb_to_linear(double c);
 // for anything else.
 std::optional<Color> color_from_hex(const std::string& hex);
 
+// "#rrggbb" (lower case) whose color_from_hex is `c`, each channel the 8-bit sRGB value
+// nearest it in linear light: exact for every colour color_from_hex makes.
+std::string color_to_hex(const Color& c);
+
 }  // namespace orchid
