@@ -22,7 +22,8 @@ namespace orchid::cli {
 int run_convert(const ConvertArgs& args) {
   const bool svg = ends_with(args.output, ".svg");
   if (!svg && !ends_with(args.output, ".json")) {
-    std::fprintf(stderr, "orchidc convert: error: write .json (an orchid/1 document) or .svg (an Inkscape drawing), not %s\n",
+    std::fprintf(stderr,
+                 "orchidc convert: error: write .json (an orchid/1 document) or .svg (an Inkscape drawing), not %s\n",
                  quoted_input(args.output, '\'', kQuotedPathChars).c_str());
     return kUsage;
   }

@@ -32,6 +32,8 @@ add_executable(orchid_tests
   document/color_test.cpp
   document/field_reader_test.cpp
   document/join_outline_test.cpp
+  convert/write_json_test.cpp
+  convert/write_svg_test.cpp
   document/read_component_test.cpp
   document/read_operation_test.cpp
   document/read_document_test.cpp
@@ -103,6 +105,7 @@ target_include_directories(orchid_test_wrong_abi_module PRIVATE ${CMAKE_SOURCE_D
 set_target_properties(orchid_test_wrong_abi_module PROPERTIES PREFIX "")
 add_dependencies(orchid_tests orchidc-imaging orchid_test_wrong_abi_module)
 target_compile_definitions(orchid_tests PRIVATE
+  ORCHID_TEST_SAMPLES_DIR="${CMAKE_SOURCE_DIR}/samples"
   ORCHID_TEST_IMAGING_MODULE="$<TARGET_FILE:orchidc-imaging>"
   ORCHID_TEST_WRONG_ABI_MODULE="$<TARGET_FILE:orchid_test_wrong_abi_module>")
 gtest_discover_tests(orchid_tests DISCOVERY_TIMEOUT 60)

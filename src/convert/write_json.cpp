@@ -43,7 +43,8 @@ std::string surface_fields(const Component& c) {
       return out + lead + stroke_field("profile", c.profile);
     }
     case SurfaceKind::Cutout:
-    case SurfaceKind::Inflated: break;
+    case SurfaceKind::Inflated:
+      break;
   }
   return lead + stroke_field("outline", c.outline);
 }

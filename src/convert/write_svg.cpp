@@ -21,14 +21,29 @@ std::string xml_attribute(const std::string& name, const std::string& value) {
   std::string out = " " + name + "=\"";
   for (char c : value) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\n': out += "&#10;"; break;
-      case '\t': out += "&#9;"; break;
-      case '\r': out += "&#13;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\n':
+        out += "&#10;";
+        break;
+      case '\t':
+        out += "&#9;";
+        break;
+      case '\r':
+        out += "&#13;";
+        break;
+      default:
+        out += c;
     }
   }
   return out + "\"";
@@ -54,11 +69,16 @@ class Ids {
 
 const char* layer_label(ComponentKind kind) {
   switch (kind) {
-    case ComponentKind::Sepal: return "sepals";
-    case ComponentKind::Petal: return "petals";
-    case ComponentKind::Labellum: return "labellum";
-    case ComponentKind::Column: return "column";
-    case ComponentKind::Cutout: break;
+    case ComponentKind::Sepal:
+      return "sepals";
+    case ComponentKind::Petal:
+      return "petals";
+    case ComponentKind::Labellum:
+      return "labellum";
+    case ComponentKind::Column:
+      return "column";
+    case ComponentKind::Cutout:
+      break;
   }
   return "cutouts";
 }
@@ -66,10 +86,13 @@ const char* layer_label(ComponentKind kind) {
 // A component's strokes with their roles.
 std::vector<std::pair<const char*, const Stroke*>> strokes(const Component& c) {
   switch (c.surface) {
-    case SurfaceKind::ThreeStroke: return {{"axis", &c.axis}, {"left", &c.left}, {"right", &c.right}};
-    case SurfaceKind::Profile: return {{"profile", &c.profile}};
+    case SurfaceKind::ThreeStroke:
+      return {{"axis", &c.axis}, {"left", &c.left}, {"right", &c.right}};
+    case SurfaceKind::Profile:
+      return {{"profile", &c.profile}};
     case SurfaceKind::Cutout:
-    case SurfaceKind::Inflated: break;
+    case SurfaceKind::Inflated:
+      break;
   }
   return {{"outline", &c.outline}};
 }
@@ -79,7 +102,8 @@ std::string user_point(Vec2 p) { return json_number(p.x) + "," + json_number(0.0
 
 std::string path_data(const Stroke& s, bool closed) {
   std::string d;
-  for (std::size_t i = 0; i < s.points.size(); ++i) d += (i == 0 ? "M " : i == 1 ? " L " : " ") + user_point(s.points[i]);
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+    d += (i == 0 ? "M " : i == 1 ? " L " : " ") + user_point(s.points[i]);
   return closed ? d + " Z" : d;
 }
 
@@ -93,6 +117,7 @@ std::string stroke_colour(const Component& c) {
 
 struct Canvas {
   Vec2 lo, hi, size;  // the drawing and the head with a margin, on the canvas; size = hi - lo
+  Vec2 page_cm;       // size in centimetres, for a document in metres
   std::string pen;    // stroke-width, user units
 };
 
@@ -117,6 +142,7 @@ Canvas canvas_of(const Document& doc) {
   c.lo = {decimal(x0, n), decimal(y0, n)};
   c.hi = {decimal(x1, n), decimal(y1, n)};
   c.size = {decimal(x1 - x0, n), decimal(y1 - y0, n)};
+  c.page_cm = {decimal(x1 - x0, n - 2), decimal(y1 - y0, n - 2)};
   char pen[32];
   std::snprintf(pen, sizeof pen, "%.2g", (size > 0 ? size : 1) / 300);
   c.pen = pen;
@@ -128,15 +154,15 @@ std::string root_element(const Document& doc, const Canvas& c) {
   const Vec2 size = c.size;
   const bool metres = doc.units == Units::Metres;
   const char* page_unit = metres ? "cm" : units_name(doc.units);
-  const double page_scale = metres ? 100 : 1;
+  const Vec2 page = metres ? c.page_cm : size;
   std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\"";
   out += " xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\"";
   out += " xmlns:sodipodi=\"http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd\"";
   out += " version=\"1.1\"";
-  out += xml_attribute("width", json_number(size.x * page_scale) + page_unit);
-  out += xml_attribute("height", json_number(size.y * page_scale) + page_unit);
-  out += xml_attribute("viewBox", json_number(c.lo.x) + " " + json_number(0.0 - c.hi.y) + " " +
-                                      json_number(size.x) + " " + json_number(size.y));
+  out += xml_attribute("width", json_number(page.x) + page_unit);
+  out += xml_attribute("height", json_number(page.y) + page_unit);
+  out += xml_attribute("viewBox", json_number(c.lo.x) + " " + json_number(0.0 - c.hi.y) + " " + json_number(size.x) +
+                                      " " + json_number(size.y));
   out += xml_attribute("data-orchid-units", units_name(doc.units));
   out += xml_attribute("data-orchid-head", json_number(doc.head.x) + " " + json_number(doc.head.y));
   out += xml_attribute("data-orchid-name", doc.name);
@@ -168,8 +194,8 @@ std::string component_group(const Component& c, const Canvas& canvas, Ids& ids) 
   const std::string colour = stroke_colour(c);
   for (const auto& [role, s] : strokes(c)) {
     const bool closed = std::string(role) == "outline";
-    std::string style = "fill:none;stroke:" + colour + ";stroke-width:" + canvas.pen +
-                        ";stroke-linejoin:round;stroke-linecap:round";
+    std::string style =
+        "fill:none;stroke:" + colour + ";stroke-width:" + canvas.pen + ";stroke-linejoin:round;stroke-linecap:round";
     if (std::string(role) == "axis") style += ";stroke-dasharray:" + canvas.pen + "," + canvas.pen;
     out += "      <path" + xml_attribute("id", ids.fresh(c.id + "-" + role)) +
            xml_attribute("d", path_data(*s, closed)) + xml_attribute("data-orchid-stroke", role) +

@@ -1,0 +1,119 @@
+// The Inkscape SVG writer: the page in document units with y flipped, a layer for each
+// run of one kind, components as groups carrying their fields, operations in metadata.
+#include "convert/write_svg.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "documents.h"
+
+namespace orchid {
+namespace {
+
+std::string svg_of(const std::string& text) {
+  Problems problems;
+  auto doc = test::read(text, problems);
+  EXPECT_TRUE(doc);
+  return doc ? write_document_svg(*doc) : "";
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+const char* const kTwoKinds = R"({"format": "orchid/1", "name": "a <b> & \"c\"", "head": [1, 2], "components": [
+  {"id": "s1", "kind": "sepal", "outline": [[0, 0], [10, 0], [0, 20]], "material": {"color": "#ff8000"}},
+  {"id": "s2", "kind": "sepal", "outline": [[0, 0], [-10, 0], [0, 20]], "layer": 4, "detail": 0.5},
+  {"id": "layer-petals", "kind": "petal", "axis": [[0, 0], [0, -10]], "left": [[0, 0], [-3, -5], [0, -10]],
+   "right": [[0, 0], [3, -5], [0, -10]], "modifiers": [{"along": [[0, 0], [1, 2]]}]},
+  {"id": "s3", "kind": "sepal", "snap": false, "outline": [[20, 0], [30, 0], [20, 5]]}],
+  "operations": [{"fold": {"component": "s1", "at": [2, 2], "angle": 30}}]})";
+
+TEST(WriteDocumentSvg, MakesThePageTheDrawingInDocumentUnitsWithAMargin) {
+  const std::string svg = svg_of(kTwoKinds);
+  // x from -10 to 30 and y from -10 to 20, with 5% of 40 round them: user y is -y.
+  EXPECT_NE(svg.find(R"(width="44mm" height="34mm" viewBox="-12 -22 44 34")"), std::string::npos) << svg;
+  EXPECT_NE(svg.find(R"(data-orchid-units="mm" data-orchid-head="1 2")"), std::string::npos) << svg;
+  EXPECT_NE(svg.find(R"(data-orchid-name="a &lt;b&gt; &amp; &quot;c&quot;")"), std::string::npos) << svg;
+  EXPECT_NE(svg.find(R"(xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape")"), std::string::npos);
+  EXPECT_NE(svg.find(R"(xmlns:sodipodi="http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd")"), std::string::npos);
+}
+
+TEST(WriteDocumentSvg, WritesStrokesAsPathsInUserSpaceWithYDown) {
+  const std::string svg = svg_of(kTwoKinds);
+  EXPECT_NE(svg.find(R"(<path id="s1-outline" d="M 0,0 L 10,0 0,-20 Z" data-orchid-stroke="outline")"),
+            std::string::npos)
+      << svg;
+  EXPECT_NE(svg.find(R"(d="M 0,0 L 0,10" data-orchid-stroke="axis")"), std::string::npos) << svg;
+  EXPECT_NE(svg.find(R"(d="M 0,0 L -3,5 0,10" data-orchid-stroke="left")"), std::string::npos) << svg;
+  EXPECT_EQ(count(svg, "<path "), 6u);
+}
+
+TEST(WriteDocumentSvg, PutsEachRunOfOneKindInALayerKeepingTheOrder) {
+  const std::string svg = svg_of(kTwoKinds);
+  EXPECT_EQ(count(svg, R"(inkscape:groupmode="layer")"), 3u);
+  const std::size_t sepals = svg.find(R"(inkscape:label="sepals" id="layer-sepals")");
+  // The petal's id is "layer-petals": its layer takes the next free id.
+  const std::size_t petals = svg.find(R"(inkscape:label="petals" id="layer-petals-2")");
+  const std::size_t more = svg.find(R"(inkscape:label="sepals" id="layer-sepals-2")");
+  ASSERT_NE(sepals, std::string::npos) << svg;
+  ASSERT_NE(petals, std::string::npos) << svg;
+  ASSERT_NE(more, std::string::npos) << svg;
+  EXPECT_LT(sepals, svg.find(R"(<g id="s2")"));
+  EXPECT_LT(svg.find(R"(<g id="s2")"), petals);
+  EXPECT_LT(petals, more);
+  EXPECT_LT(more, svg.find(R"(<g id="s3")"));
+}
+
+TEST(WriteDocumentSvg, GivesEachComponentItsFields) {
+  const std::string svg = svg_of(kTwoKinds);
+  EXPECT_NE(svg.find(R"(<g id="s1" data-orchid-kind="sepal" data-orchid-layer="0" data-orchid-snap="true" )"
+                     R"(data-orchid-color="#ff8000">)"),
+            std::string::npos)
+      << svg;
+  EXPECT_NE(svg.find(R"(<g id="s2" data-orchid-kind="sepal" data-orchid-layer="4" data-orchid-snap="true" )"
+                     R"(data-orchid-detail="0.5">)"),
+            std::string::npos)
+      << svg;
+  EXPECT_NE(svg.find(R"(data-orchid-snap="false")"), std::string::npos);
+  EXPECT_NE(svg.find(R"(data-orchid-modifiers='[{"along": [[0, 0], [1, 2]]}]')"), std::string::npos) << svg;
+}
+
+TEST(WriteDocumentSvg, PutsTheOperationsInMetadataAsCdata) {
+  const std::string svg = svg_of(kTwoKinds);
+  EXPECT_NE(svg.find(R"(<metadata id="orchid-operations"><![CDATA[{"format": "orchid-ops/1", "operations": )"
+                     R"([{"fold": {"component": "s1", "at": [2, 2], "angle": 30}}]}]]></metadata>)"),
+            std::string::npos)
+      << svg;
+  EXPECT_EQ(
+      svg_of(
+          R"({"format": "orchid/1", "components": [{"id": "c", "kind": "cutout", "outline": [[0, 0], [1, 0], [0, 1]]}]})")
+          .find("<metadata"),
+      std::string::npos);
+}
+
+TEST(WriteDocumentSvg, WritesAProfileLabellumsRippleAndDepth) {
+  const std::string svg = svg_of(R"({"format": "orchid/1", "components": [{"id": "lip", "kind": "labellum",
+    "ripple": {"height": 1.2, "count": 10}, "depth": 0.5, "profile": [[-8, -3], [0, -20], [8, -3]]}]})");
+  EXPECT_NE(svg.find(R"(data-orchid-ripple-height="1.2" data-orchid-ripple-count="10" data-orchid-depth="0.5")"),
+            std::string::npos)
+      << svg;
+  EXPECT_NE(svg.find(R"(d="M -8,3 L 0,20 8,3" data-orchid-stroke="profile")"), std::string::npos) << svg;
+  EXPECT_NE(svg.find(R"(inkscape:label="labellum")"), std::string::npos);
+}
+
+TEST(WriteDocumentSvg, WritesAMetreDocumentsPageInCentimetres) {
+  const std::string svg = svg_of(R"({"format": "orchid/1", "units": "m", "components": [
+    {"id": "c", "kind": "cutout", "outline": [[0, 0], [1, 0], [0, 2]]}]})");
+  EXPECT_NE(svg.find(R"(width="120cm" height="220cm" viewBox="-0.1 -2.1 1.2 2.2" data-orchid-units="m")"),
+            std::string::npos)
+      << svg;
+}
+
+TEST(WriteDocumentSvg, IsTheSameBytesEveryTime) { EXPECT_EQ(svg_of(kTwoKinds), svg_of(kTwoKinds)); }
+
+}  // namespace
+}  // namespace orchid
