@@ -81,6 +81,14 @@ target_link_libraries(orchid_document PRIVATE nlohmann_json::nlohmann_json)  # j
 find_package(pugixml REQUIRED)
 target_link_libraries(orchid_document PRIVATE pugixml::static)  # svg_tree.cpp only; static, so no start-up cost
 
+# Documents written back: orchid/1 JSON and Inkscape SVG (`orchidc convert`).
+orchid_stage(convert SOURCES
+  convert/json_format.cpp
+  convert/write_operation.cpp
+  convert/write_json.cpp
+  convert/write_svg.cpp
+  DEPENDS base geometry document)
+
 orchid_stage(preprocess SOURCES preprocess/outline.cpp DEPENDS geometry cgal)
 
 orchid_stage(cutout SOURCES
@@ -172,7 +180,7 @@ orchid_stage(compare SOURCES compare/mesh_compare.cpp DEPENDS export)
 
 # The whole library, for the executable, the tests and the benchmarks.
 add_library(orchid INTERFACE)
-target_link_libraries(orchid INTERFACE orchid_compare orchid_render orchid_export orchid_imaging)
+target_link_libraries(orchid INTERFACE orchid_compare orchid_render orchid_export orchid_imaging orchid_convert)
 
 # The image module: the only code that links OpenImageIO, dlopen'ed by orchidc when an
 # image is first touched, so that a build to .glb or .pov never pays OpenImageIO's start-up.
