@@ -72,6 +72,7 @@ orchid_stage(document SOURCES
   document/svg_orchid_attributes.cpp
   document/svg_walk.cpp
   document/svg_component.cpp
+  document/json_in_svg.cpp
   document/svg_metadata_ops.cpp
   document/read_svg.cpp
   ${ORCHID_GENERATED}/schema/schema_text.inc

@@ -117,6 +117,8 @@ Modifier read_modifier(FieldReader& r, const JsonValue& mv) {
   return mod;
 }
 
+}  // namespace
+
 void read_modifiers(FieldReader& r, const JsonValue* modifiers, Component& c) {
   if (!modifiers) return;
   if (c.surface != SurfaceKind::ThreeStroke) {
@@ -127,6 +129,8 @@ void read_modifiers(FieldReader& r, const JsonValue* modifiers, Component& c) {
   for (const JsonValue& mv : modifiers->items)
     if (r.expect(mv, JsonValue::Type::Object, "a modifier")) c.modifiers.push_back(read_modifier(r, mv));
 }
+
+namespace {
 
 void read_ripple(FieldReader& r, const JsonValue& ripple, Component& c) {
   if (!r.expect(ripple, JsonValue::Type::Object, "\"ripple\"")) return;

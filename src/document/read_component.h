@@ -17,4 +17,9 @@ namespace orchid {
 // was any.
 std::optional<Component> read_component(FieldReader& r, const JsonValue& v, std::size_t index);
 
+// The "modifiers" `modifiers` (when not nullptr) of `c`, whose surface is known: a list
+// of {"across", "curve"} and {"along"} objects, for three-stroke parts only. Also what
+// the SVG reader reads data-orchid-modifiers with.
+void read_modifiers(FieldReader& r, const JsonValue* modifiers, Component& c);
+
 }  // namespace orchid

@@ -91,7 +91,7 @@ std::optional<Document> read_svg(const SourceFile& source, Problems& problems, R
   auto shared = std::make_shared<const SourceFile>(source);
   auto tree = parse_svg_tree(*shared, problems);
   if (!tree) return std::nullopt;
-  const SvgReport report{*shared, problems};
+  const SvgReport report{*shared, problems, shared};
   auto canvas = read_svg_canvas(tree->elements[0], report);
   if (!canvas) return std::nullopt;
   SvgWalk walk;

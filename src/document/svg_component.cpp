@@ -8,6 +8,9 @@
 
 #include "document/component_rules.h"
 #include "document/join_outline.h"
+#include "document/json_in_svg.h"
+#include "document/json_tree.h"
+#include "document/read_component.h"
 #include "document/svg_orchid_attributes.h"
 
 namespace orchid {
@@ -172,10 +175,24 @@ class Assembler {
                              " in document order; give it (or the component) data-orchid-layer");
     }
     if (!read_orchid_fields(e, report_, c_)) ok_ = false;
+    if (const XmlAttribute* m = e.attribute("data-orchid-modifiers")) modifiers(*m);
     if (c_.surface != SurfaceKind::Profile)
       for (const char* name : {"data-orchid-ripple-height", "data-orchid-ripple-count", "data-orchid-depth"})
         if (const XmlAttribute* a = e.attribute(name))
           error(a->name_offset, quoted_input(a->name) + " goes with a labellum's profile stroke");
+  }
+
+  // data-orchid-modifiers: the JSON "modifiers" of a three-stroke part, read by the JSON
+  // reader's rules and placed in the SVG.
+  void modifiers(const XmlAttribute& m) {
+    const SourceFile json = json_in_svg(report_.source, m.value_offset, m.file_offset(m.value.size()));
+    auto root = parse_json(json, report_.problems);
+    if (!root) return void(ok_ = false);
+    FieldReader r(report_.shared, report_.problems, ReadLimits{});
+    r.set_component(c_.id);
+    const std::size_t before = r.problem_count();
+    read_modifiers(r, &*root, c_);
+    if (r.problem_count() != before) ok_ = false;
   }
 
   const SvgPart& part_;

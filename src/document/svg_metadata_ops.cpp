@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "document/json_in_svg.h"
 #include "document/read_document.h"
 
 namespace orchid {
@@ -37,18 +38,7 @@ std::optional<std::vector<Operation>> svg_metadata_ops(const SvgTree& tree, cons
     return std::nullopt;
   }
   const SvgText& json = *found[0];
-  if (!json.raw) {
-    problems.at(*source, json.offset, "",
-                "the operations in <metadata> are written with XML references (&quot;, &#...;): write them as plain "
-                "text or in a CDATA section, so that each problem can be placed");
-    return std::nullopt;
-  }
-  const std::string& text = source->text();
-  std::string masked(text.size(), ' ');
-  for (std::size_t i = 0; i < text.size(); ++i)
-    if (text[i] == '\n') masked[i] = '\n';
-  masked.replace(json.offset, json.end - json.offset, text, json.offset, json.end - json.offset);
-  return read_ops_json(SourceFile(source->path(), std::move(masked)), source, problems, limits);
+  return read_ops_json(json_in_svg(*source, json.offset, json.end), source, problems, limits);
 }
 
 }  // namespace orchid

@@ -2,7 +2,7 @@
 // document as the text of a <metadata> element, or of a child element of one (Inkscape
 // keeps unknown metadata children, e.g. <orchid:ops xmlns:orchid="...">), plain or in a
 // CDATA section. It is read by the JSON operations reader from a copy of the SVG with
-// every byte around the JSON blanked (newlines kept), so that each problem and each
+// every byte around the JSON blanked (json_in_svg.h), so that each problem and each
 // operation is placed at its line and column of the SVG file.
 #pragma once
 

@@ -18,7 +18,7 @@ constexpr std::string_view kPrefix = "data-orchid-";
 
 const std::vector<std::string>& component_names() {
   static const std::vector<std::string> names = {"kind", "layer", "detail", "color", "snap", "ripple-height",
-                                                 "ripple-count", "depth"};
+                                                 "ripple-count", "depth", "modifiers"};
   return names;
 }
 
@@ -79,7 +79,8 @@ bool checked(const SvgElement& e, const char* name, Rule rule, const SvgReport& 
 bool check_orchid_attributes(const SvgElement& e, SvgPlace place, const SvgReport& report,
                              const std::string& component) {
   static const std::vector<std::string> known = {"units", "head", "name", "kind", "stroke", "layer", "detail",
-                                                 "color", "snap", "ripple-height", "ripple-count", "depth"};
+                                                 "color", "snap", "ripple-height", "ripple-count", "depth",
+                                                 "modifiers"};
   const std::vector<std::string> here = allowed(place);
   bool ok = true;
   for (const XmlAttribute& a : e.attributes) {

@@ -18,7 +18,8 @@ enum class SvgPlace {
   Root,       // data-orchid-units, -head, -name
   Layer,      // an Inkscape layer: data-orchid-layer
   Group,      // a group that is no component: none
-  Component,  // a group (or layer) that is a component: kind, layer, detail, color, snap, ripple-*, depth
+  Component,  // a group (or layer) that is a component: kind, layer, detail, color, snap, ripple-*, depth,
+              // modifiers
   Stroke,     // a shape in a component: data-orchid-stroke
   LoneShape,  // a shape that is a component of its own: a component's and a stroke's
 };

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <utility>
 
@@ -17,6 +18,7 @@ namespace orchid {
 struct SvgReport {
   const SourceFile& source;
   Problems& problems;
+  std::shared_ptr<const SourceFile> shared;  // `source`, for readers that keep it (JSON inside the SVG)
 
   void at(std::size_t offset, const std::string& component, std::string message) const {
     problems.at(source, offset, component, std::move(message));

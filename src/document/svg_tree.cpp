@@ -24,10 +24,8 @@ void copy_texts(const pugi::xml_node& node, std::string_view file, SvgElement& e
     SvgText t;
     t.text = c.value();
     t.offset = static_cast<std::size_t>(c.offset_debug());
-    // A text runs to the next markup; CDATA to its "]]>". Only text can hold references.
-    const bool cdata = c.type() == pugi::node_cdata;
-    t.end = std::min(file.size(), file.find(cdata ? "]]>" : "<", t.offset));
-    t.raw = cdata || file.substr(t.offset, t.end - t.offset).find('&') == std::string_view::npos;
+    // A text runs to the next markup; CDATA to its "]]>".
+    t.end = std::min(file.size(), file.find(c.type() == pugi::node_cdata ? "]]>" : "<", t.offset));
     e.texts.push_back(std::move(t));
   }
 }

@@ -20,8 +20,7 @@ namespace orchid {
 struct SvgText {
   std::string text;         // as pugixml decoded it
   std::size_t offset = 0;   // in the file, of its first byte
-  std::size_t end = 0;      // in the file, just past its last byte
-  bool raw = false;         // the file's bytes from offset to end say it with no reference (CDATA, or plain text)
+  std::size_t end = 0;      // in the file, just past its last byte (references still written)
 };
 
 struct SvgElement {

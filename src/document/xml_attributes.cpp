@@ -2,6 +2,7 @@
 // ' or " quotes, references by section 4.1).
 #include "document/xml_attributes.h"
 
+#include <algorithm>
 #include <cstdint>
 
 namespace orchid {
@@ -27,9 +28,9 @@ void append_utf8(std::string& out, std::uint32_t cp) {
   }
 }
 
-// The text a reference `ref` (between '&' and ';') stands for, or "" for one this reader
-// does not know (a custom entity: kept as written, never expanded).
-std::string decode_reference(std::string_view ref) {
+}  // namespace
+
+std::string xml_reference_text(std::string_view ref) {
   if (ref == "lt") return "<";
   if (ref == "gt") return ">";
   if (ref == "amp") return "&";
@@ -54,6 +55,8 @@ std::string decode_reference(std::string_view ref) {
   return out;
 }
 
+namespace {
+
 // The value between offsets [begin, end) of `text`, decoded, into `a`.
 void decode_value(std::string_view text, std::size_t begin, std::size_t end, XmlAttribute& a) {
   a.value_offset = begin;
@@ -63,8 +66,8 @@ void decode_value(std::string_view text, std::size_t begin, std::size_t end, Xml
     return;
   }
   for (std::size_t i = 0; i < raw.size();) {
-    const std::size_t semi = raw[i] == '&' ? raw.find(';', i) : std::string_view::npos;
-    const std::string decoded = semi != std::string_view::npos ? decode_reference(raw.substr(i + 1, semi - i - 1)) : "";
+    const std::size_t semi = raw[i] == '&' ? reference_end(raw, i, raw.size()) : std::string_view::npos;
+    const std::string decoded = semi != std::string_view::npos ? xml_reference_text(raw.substr(i + 1, semi - i - 1)) : "";
     if (decoded.empty()) {
       a.value += raw[i];
       a.raw_offsets.push_back(begin + i);
@@ -80,6 +83,11 @@ void decode_value(std::string_view text, std::size_t begin, std::size_t end, Xml
 }
 
 }  // namespace
+
+std::size_t reference_end(std::string_view text, std::size_t amp, std::size_t end) {
+  const std::size_t semi = text.substr(0, std::min(end, text.size())).substr(amp, 12).find(';');
+  return semi == std::string_view::npos ? semi : amp + semi;
+}
 
 std::size_t XmlAttribute::file_offset(std::size_t i) const {
   if (raw_offsets.empty()) return value_offset + i;

@@ -24,6 +24,15 @@ struct XmlAttribute {
   std::size_t file_offset(std::size_t i) const;
 };
 
+// The text the reference `ref` (what stands between '&' and ';') stands for: one of the
+// five predefined entities or a character reference; "" for any other (a custom entity,
+// which is never expanded).
+std::string xml_reference_text(std::string_view ref);
+
+// The ';' ending the reference that starts with the '&' at `amp` of `text`, looked for
+// no further than a reference's longest (&#x10FFFF;) nor past `end`; npos if none.
+std::size_t reference_end(std::string_view text, std::size_t amp, std::size_t end);
+
 // The attributes of the start tag whose element name begins at `name_offset` of `text`
 // (pugixml's offset_debug() of an element), in the order written. The tag is taken to
 // be well formed (pugixml has parsed it); the scan stops at its end or at the end of

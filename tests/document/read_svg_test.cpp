@@ -352,8 +352,42 @@ TEST(ReadSvg, PlacesAProblemOfTheMetadataOperationsInTheSvgFile) {
   EXPECT_EQ(p.file, "d.svg");
   EXPECT_EQ(p.line, 4u);
   EXPECT_EQ(p.column, 55u);  // the "x"
-  const Problem entity = only(mm_drawing("<circle id=\"c\" r=\"1\"/><metadata>{&quot;format&quot;}</metadata>"));
-  EXPECT_TRUE(says(entity, "CDATA")) << entity.message;
+}
+
+TEST(ReadSvg, ReadsMetadataOperationsWrittenWithReferencesAsInkscapeSavesText) {
+  const std::string ops = "{&quot;format&quot;: &quot;orchid-ops/1&quot;, &quot;operations&quot;:\n"
+                          "  [{&quot;rotate&quot;: {&quot;component&quot;: &quot;c&quot;, &quot;yaw&quot;: 5}}]}";
+  const Document doc = good(mm_drawing("<circle id=\"c\" r=\"1\"/><metadata>" + ops + "</metadata>"));
+  ASSERT_EQ(doc.operations.size(), 1u);
+  EXPECT_EQ(doc.operations[0].component, "c");
+  const std::string bad = mm_drawing("<circle id=\"c\" r=\"1\"/>\n<metadata>{&quot;format&quot;: &quot;orchid-ops/1&quot;, "
+                                     "&quot;operations&quot;: [{&quot;rotate&quot;: {&quot;component&quot;: "
+                                     "&quot;c&quot;, &quot;yaw&quot;: &quot;x&quot;}}]}</metadata>");
+  const Problem p = only(bad);
+  EXPECT_EQ(p.line, 3u);
+  // The string "x" stands where its opening quote was decoded: at the end of its &quot;.
+  const std::size_t quote = bad.find("&quot;x&quot;") + 5;
+  EXPECT_EQ(p.column, quote - bad.rfind('\n', quote));
+  EXPECT_TRUE(says(p, "\"yaw\" must be a number")) << p.message;
+}
+
+TEST(ReadSvg, ReadsModifiersAsJsonInAnAttribute) {
+  const std::string petal = R"(<g id="p" data-orchid-kind="petal"
+      data-orchid-modifiers='[{"across": 0.5, "curve": [[-1, 2], [0, 0], [1, 2]]}, {"along": [[0, 0], [1, X]]}]'>
+      <path data-orchid-stroke="axis" d="M0 0 L0 9"/><path data-orchid-stroke="left" d="M0 0 L-3 5 L0 9"/>
+      <path data-orchid-stroke="right" d="M0 0 L3 5 L0 9"/></g>)";
+  std::string fixed = petal;
+  fixed.replace(fixed.find('X'), 1, "1");
+  const Document doc = good(mm_drawing(fixed));
+  const Component& c = doc.components.at(0);
+  ASSERT_EQ(c.modifiers.size(), 2u);
+  EXPECT_EQ(c.modifiers[0].at, 0.5);
+  EXPECT_EQ(c.modifiers[1].kind, Modifier::Kind::Along);
+  const Problem p = only(mm_drawing(petal));
+  EXPECT_EQ(p.line, 3u);
+  EXPECT_EQ(p.column, 107u);  // the X, a JSON syntax error placed in the SVG
+  EXPECT_TRUE(says(only(mm_drawing(R"(<circle r="1" data-orchid-modifiers='[{"along": [[0, 0], [1, 1]]}]'/>)")),
+                   "\"modifiers\" warp three-stroke parts only"));
 }
 
 // --- hostile input ---
