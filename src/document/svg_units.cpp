@@ -15,11 +15,6 @@ namespace {
 
 constexpr double kMmPerPx = 25.4 / 96;
 
-struct Viewport {
-  std::optional<double> width, height;  // in document units; nullopt: not given (or a percentage)
-  std::optional<SvgUnit> unit;          // of the first of width and height given
-};
-
 // The root's width or height in millimetres, when it has one with a size.
 std::optional<double> read_size(const SvgElement& root, const char* name, const SvgReport& report, bool& ok,
                                 std::optional<SvgUnit>& unit) {
@@ -146,11 +141,11 @@ double units_per_mm(Units units) { return 0.001 / metres_per_unit(units); }
 
 std::optional<SvgCanvas> read_svg_canvas(const SvgElement& root, const SvgReport& report) {
   bool ok = true;
-  Viewport v;
-  auto width_mm = read_size(root, "width", report, ok, v.unit);
-  auto height_mm = read_size(root, "height", report, ok, v.unit);
+  std::optional<SvgUnit> unit;  // of the first of width and height with a size
+  auto width_mm = read_size(root, "width", report, ok, unit);
+  auto height_mm = read_size(root, "height", report, ok, unit);
   SvgCanvas canvas;
-  canvas.units = read_units(root, v.unit, report, ok);
+  canvas.units = read_units(root, unit, report, ok);
   const double per_mm = units_per_mm(canvas.units);
   canvas.tolerance = kSvgFlatteningMm * per_mm;
   const double px = kMmPerPx * per_mm;  // document units per px

@@ -159,7 +159,7 @@ class Walker {
     const XmlAttribute* mode = f.part == kNoPart ? names_.inkscape_attribute(e, "groupmode") : nullptr;
     const bool is_layer = mode && mode->value == "layer";
     const XmlAttribute* kind = e.attribute("data-orchid-kind");
-    const bool parent_kind_layer = element_is_kind_layer_child(f);
+    const bool parent_kind_layer = f.in_kind_layer;
     std::optional<ComponentKind> k;
     if (kind) {
       k = read_orchid_kind(*kind, report_);
@@ -189,7 +189,6 @@ class Walker {
     push_children(f);
     for (std::size_t i = before; i < stack_.size(); ++i) stack_[i].in_kind_layer = f.in_kind_layer;
   }
-  static bool element_is_kind_layer_child(const Frame& f) { return f.in_kind_layer; }
 
   void shape(const SvgElement& e, const std::string& name, Frame f) {
     const bool lone = f.part == kNoPart;
