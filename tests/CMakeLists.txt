@@ -123,6 +123,8 @@ add_test(NAME compare COMMAND ${CMAKE_SOURCE_DIR}/tests/compare_test.sh ${ORCHID
 add_test(NAME signals COMMAND ${CMAKE_SOURCE_DIR}/tests/signals_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME hostile_inputs COMMAND ${CMAKE_SOURCE_DIR}/tests/hostile_inputs_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME outputs COMMAND ${CMAKE_SOURCE_DIR}/tests/outputs_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
+add_test(NAME convert COMMAND ${CMAKE_SOURCE_DIR}/tests/convert_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
+add_test(NAME inkscape_opens COMMAND ${CMAKE_SOURCE_DIR}/tests/inkscape_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 
 # Every reader has a fuzz target; here its corpus (samples, known-bad inputs, past
 # crashes, goldens) is replayed on every test run, and scripts/fuzz runs it under libFuzzer.

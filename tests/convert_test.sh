@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# orchidc convert (DESIGN.md section 4): every sample converted to JSON builds the same
+# glTF bytes as the sample; converted to SVG and read back (when this orchidc reads
+# SVG), the SVG and its JSON conversion build the same glTF bytes, and the SVG the
+# sample's glTF within a nanometre; --ops files are merged; outputs are whole, never
+# over the input, and the same bytes on every run.
+set -uo pipefail
+orchidc=$1 root=$2
+. "$root/tests/lib.sh"
+
+# Whether this orchidc reads SVG drawings (document/read_svg.h).
+printf '<svg xmlns="http://www.w3.org/2000/svg" width="10mm" height="10mm" viewBox="0 0 10 10"><g id="c" data-orchid-kind="cutout"><path d="M 1,1 L 9,1 5,9 Z"/></g></svg>\n' >"$tmp/probe.svg"
+reads_svg=false
+"$orchidc" check "$tmp/probe.svg" >/dev/null 2>&1 && reads_svg=true
+
+while read -r doc; do
+  s=$(basename "$doc" .json)
+  "$orchidc" build "$doc" -o "$tmp/$s.glb" 2>"$tmp/err" || { bad "$s: the sample does not build: $(cat "$tmp/err")"; continue; }
+  "$orchidc" convert "$doc" -o "$tmp/$s.json" 2>"$tmp/err" || { bad "$s: convert to JSON failed: $(cat "$tmp/err")"; continue; }
+  "$orchidc" build "$tmp/$s.json" -o "$tmp/$s-json.glb" && cmp -s "$tmp/$s.glb" "$tmp/$s-json.glb" &&
+    ok "$s: its JSON conversion builds the same glTF bytes" || bad "$s: its JSON conversion builds another glTF"
+  "$orchidc" convert "$tmp/$s.json" -o "$tmp/$s-again.json" && cmp -s "$tmp/$s.json" "$tmp/$s-again.json" &&
+    ok "$s: the conversion converted again is the same bytes" || bad "$s: converting the conversion changed it"
+  "$orchidc" convert "$doc" -o "$tmp/$s.svg" 2>"$tmp/err" || { bad "$s: convert to SVG failed: $(cat "$tmp/err")"; continue; }
+  $reads_svg || continue
+  "$orchidc" build "$tmp/$s.svg" -o "$tmp/$s-svg.glb" 2>"$tmp/err" || { bad "$s: the SVG does not build: $(cat "$tmp/err")"; continue; }
+  "$orchidc" convert "$tmp/$s.svg" -o "$tmp/$s-svg.json" 2>"$tmp/err" || { bad "$s: SVG to JSON failed: $(cat "$tmp/err")"; continue; }
+  "$orchidc" build "$tmp/$s-svg.json" -o "$tmp/$s-svg-json.glb" && cmp -s "$tmp/$s-svg.glb" "$tmp/$s-svg-json.glb" &&
+    ok "$s: the SVG and its JSON conversion build the same glTF bytes" || bad "$s: the SVG and its JSON conversion differ"
+  "$orchidc" compare "$tmp/$s.glb" "$tmp/$s-svg.glb" --tolerance 1e-9 >"$tmp/out" 2>&1 &&
+    ok "$s: the SVG builds the sample's glTF" || bad "$s: the SVG builds another flower: $(cat "$tmp/out")"
+done < <(samples)
+$reads_svg || echo "skip SVG back to JSON: this orchidc does not read SVG yet"
+
+doc=$root/samples/phalaenopsis.json ops=$root/samples/phalaenopsis.ops.json
+expect_exit "--ops files are merged into the written document" 0 "$orchidc" convert "$doc" --ops "$ops" -o "$tmp/merged.json"
+n=$(python3 -c 'import json, sys; print(len(json.load(open(sys.argv[1])).get("operations", [])))' "$tmp/merged.json")
+want=$(python3 -c 'import json, sys; print(sum(len(json.load(open(f)).get("operations", [])) for f in sys.argv[1:]))' "$doc" "$ops")
+[ "$n" = "$want" ] && ok "the written document has the document's and the file's $want operations" || bad "$n operations written, wanted $want"
+"$orchidc" build "$doc" --ops "$ops" -o "$tmp/with-ops.glb" && "$orchidc" build "$tmp/merged.json" -o "$tmp/merged.glb" &&
+  cmp -s "$tmp/with-ops.glb" "$tmp/merged.glb" && ok "it builds as the document with its --ops" || bad "the merged document builds another glTF"
+
+"$orchidc" convert "$doc" -o "$tmp/a.svg" && "$orchidc" convert "$doc" -o "$tmp/b.svg" && cmp -s "$tmp/a.svg" "$tmp/b.svg" &&
+  ok "the same SVG bytes on every run" || bad "two conversions to SVG differ"
+
+cp "$doc" "$tmp/self.json"
+expect_exit "an output that is the input is refused" 64 "$orchidc" convert "$tmp/self.json" -o "$tmp/./self.json"
+cmp -s "$doc" "$tmp/self.json" && ok "the input is untouched" || bad "the input was changed"
+expect_exit "an output of another format is a usage error" 64 "$orchidc" convert "$doc" -o "$tmp/a.txt"
+grep -q "write .json" "$tmp/err" && ok "it says which formats it writes" || bad "no formats named: $(cat "$tmp/err")"
+echo old >"$tmp/keep.svg"
+expect_exit "bad data is a data error" 65 "$orchidc" convert "$root/tests/data/bad/unknown-keys-and-kinds.json" -o "$tmp/keep.svg"
+[ "$(cat "$tmp/keep.svg")" = old ] && ok "a failed conversion leaves the old output untouched" || bad "a failed conversion clobbered the output"
+expect_exit "an output in a missing folder cannot be created" 73 "$orchidc" convert "$doc" -o "$tmp/no/such/a.json"
+expect_exit "convert --help succeeds" 0 "$orchidc" convert --help
+grep -q "inkscape:\|Inkscape" "$tmp/out" && grep -q "\.svg" "$tmp/out" && grep -q "\.json" "$tmp/out" && grep -q "Example" "$tmp/out" &&
+  ok "convert --help names both directions with examples" || bad "convert --help: $(cat "$tmp/out")"
+finish
