@@ -12,6 +12,10 @@ orchidc=$1 root=$2
 printf '<svg xmlns="http://www.w3.org/2000/svg" width="10mm" height="10mm" viewBox="0 0 10 10"><g id="c" data-orchid-kind="cutout"><path d="M 1,1 L 9,1 5,9 Z"/></g></svg>\n' >"$tmp/probe.svg"
 reads_svg=false
 "$orchidc" check "$tmp/probe.svg" >/dev/null 2>&1 && reads_svg=true
+# Whether it reads a three-stroke part's data-orchid-modifiers (write_svg.h).
+sed 's|data-orchid-kind="cutout"><path d="M 1,1 L 9,1 5,9 Z"/>|data-orchid-kind="petal" data-orchid-modifiers=\x27[{"along": [[0, 0], [1, 1]]}]\x27><path d="M 5,9 L 5,1" data-orchid-stroke="axis"/><path d="M 5,9 L 3,5 5,1" data-orchid-stroke="left"/><path d="M 5,9 L 7,5 5,1" data-orchid-stroke="right"/>|' "$tmp/probe.svg" >"$tmp/modifiers.svg"
+reads_modifiers=false
+"$orchidc" check "$tmp/modifiers.svg" >/dev/null 2>&1 && reads_modifiers=true
 
 while read -r doc; do
   s=$(basename "$doc" .json)
@@ -23,6 +27,10 @@ while read -r doc; do
     ok "$s: the conversion converted again is the same bytes" || bad "$s: converting the conversion changed it"
   "$orchidc" convert "$doc" -o "$tmp/$s.svg" 2>"$tmp/err" || { bad "$s: convert to SVG failed: $(cat "$tmp/err")"; continue; }
   $reads_svg || continue
+  if ! $reads_modifiers && grep -q data-orchid-modifiers "$tmp/$s.svg"; then
+    echo "skip $s: SVG back to JSON, since this orchidc's SVG reader does not read data-orchid-modifiers yet"
+    continue
+  fi
   "$orchidc" build "$tmp/$s.svg" -o "$tmp/$s-svg.glb" 2>"$tmp/err" || { bad "$s: the SVG does not build: $(cat "$tmp/err")"; continue; }
   "$orchidc" convert "$tmp/$s.svg" -o "$tmp/$s-svg.json" 2>"$tmp/err" || { bad "$s: SVG to JSON failed: $(cat "$tmp/err")"; continue; }
   "$orchidc" build "$tmp/$s-svg.json" -o "$tmp/$s-svg-json.glb" && cmp -s "$tmp/$s-svg.glb" "$tmp/$s-svg-json.glb" &&
