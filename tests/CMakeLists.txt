@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_library(orchid_test_support STATIC support/shapes.cpp support/mesh_checks.cpp support/json_text.cpp
-            support/scratch_dir.cpp support/written.cpp support/documents.cpp support/fold_strip.cpp)
+            support/scratch_dir.cpp support/written.cpp support/documents.cpp support/fold_strip.cpp
+            support/same_document.cpp)
 target_include_directories(orchid_test_support PUBLIC support)
 target_link_libraries(orchid_test_support PUBLIC orchid GTest::gtest)
 

@@ -4,9 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
+#include <vector>
 
+#include "document/read_document.h"
 #include "documents.h"
+#include "same_document.h"
 
 namespace orchid {
 namespace {
@@ -111,6 +115,69 @@ TEST(WriteDocumentSvg, WritesAMetreDocumentsPageInCentimetres) {
   EXPECT_NE(svg.find(R"(width="120cm" height="220cm" viewBox="-0.1 -2.1 1.2 2.2" data-orchid-units="m")"),
             std::string::npos)
       << svg;
+}
+
+// The samples, as documents; those with modifiers or without.
+std::vector<Document> samples(bool with_modifiers) {
+  std::vector<Document> out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(ORCHID_TEST_SAMPLES_DIR)) {
+    if (e.path().extension() != ".json" || e.path().string().find(".ops.") != std::string::npos) continue;
+    Problems problems;
+    auto doc = read_document_file(e.path().string(), problems);
+    if (!doc) continue;  // not a document (a gallery manifest)
+    bool modifiers = false;
+    for (const Component& c : doc->components) modifiers = modifiers || !c.modifiers.empty();
+    if (modifiers == with_modifiers) out.push_back(std::move(*doc));
+  }
+  return out;
+}
+
+void expect_reads_back(const Document& doc) {
+  SCOPED_TRACE(doc.name + " in " + units_name(doc.units));
+  const std::string svg = write_document_svg(doc);
+  Problems problems;
+  auto again = read_document(SourceFile(doc.name + ".svg", svg), problems);
+  ASSERT_TRUE(again) << (problems.list().empty() ? svg : format_problem(problems.list().front()));
+  test::expect_same_document(doc, *again);
+}
+
+TEST(WriteDocumentSvg, EverySampleReadsBackAsTheSameDocument) {
+  const auto docs = samples(false);
+  EXPECT_GE(docs.size(), 15u);
+  for (const Document& doc : docs) expect_reads_back(doc);
+  Problems problems;
+  auto mixed = test::read(kTwoKinds, problems);
+  ASSERT_TRUE(mixed);
+  mixed->components[2].modifiers.clear();
+  expect_reads_back(*mixed);  // the petal's layer id taken, a kind's second layer, quotes in the name
+  for (const char* units : {"cm", "m", "px"}) {
+    auto doc = test::read(std::string(R"({"format": "orchid/1", "units": ")") + units +
+                              R"(", "head": [0.3, -0.1], "components": [
+      {"id": "c", "kind": "cutout", "outline": [[0.1, 0.2], [1.7, 0.3], [0.4, 2.9]]}]})",
+                          problems);
+    ASSERT_TRUE(doc);
+    if (std::string(units) == "cm") {
+      expect_reads_back(*doc);
+      continue;
+    }
+    // A metre page is in cm and a px page in px, which the reader turns into document
+    // units through millimetres: its scale is 1 within a rounding, not exactly.
+    auto again = read_document(SourceFile("f.svg", write_document_svg(*doc)), problems);
+    ASSERT_TRUE(again) << units;
+    const auto& a = doc->components[0].outline.points;
+    const auto& b = again->components[0].outline.points;
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_NEAR(a[i].x, b[i].x, 1e-15) << units;
+      EXPECT_NEAR(a[i].y, b[i].y, 1e-15) << units;
+    }
+  }
+}
+
+// The SVG reader does not read data-orchid-modifiers yet (document/svg_orchid_attributes.h):
+// enable this when it does.
+TEST(WriteDocumentSvg, DISABLED_EverySampleWithModifiersReadsBackAsTheSameDocument) {
+  for (const Document& doc : samples(true)) expect_reads_back(doc);
 }
 
 TEST(WriteDocumentSvg, IsTheSameBytesEveryTime) { EXPECT_EQ(svg_of(kTwoKinds), svg_of(kTwoKinds)); }
