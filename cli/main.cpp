@@ -133,8 +133,8 @@ void add_convert(CLI::App& app, int& exit_code) {
       "convert",
       "Write IN, an orchid document, in the other form, so that a drawing can be refined in\n"
       "Inkscape or in a text editor and built either way (both give the same flower):\n"
-      "  .svg   an Inkscape drawing: a layer for each kind (sepals, petals, labellum, column,\n"
-      "         cutouts), each component a group with its id and data-orchid-* fields, its\n"
+      "  .svg   an Inkscape drawing: a layer for each run of one kind (sepals, petals, labellum,\n"
+      "         column, cutouts), each component a group with its id and data-orchid-* fields, its\n"
       "         strokes as paths (data-orchid-stroke: outline, axis, left, right, profile), the\n"
       "         operations in <metadata>; one SVG user unit is one document unit, y down\n"
       "  .json  an orchid/1 document, from an SVG drawing or a JSON one (tidied)\n"
