@@ -1,22 +1,11 @@
 #!/usr/bin/env bash
 # orchidc convert (DESIGN.md section 4): every sample converted to JSON builds the same
-# glTF bytes as the sample; converted to SVG and read back (when this orchidc reads
-# SVG), the SVG and its JSON conversion build the same glTF bytes, and the SVG the
-# sample's glTF within a nanometre; --ops files are merged; outputs are whole, never
+# glTF bytes as the sample; converted to SVG and read back, the SVG and its JSON
+# conversion build the same glTF bytes, and the SVG the sample's glTF within a nanometre; --ops files are merged; outputs are whole, never
 # over the input, and the same bytes on every run.
 set -uo pipefail
 orchidc=$1 root=$2
 . "$root/tests/lib.sh"
-
-# Whether this orchidc reads SVG drawings (document/read_svg.h).
-printf '<svg xmlns="http://www.w3.org/2000/svg" width="10mm" height="10mm" viewBox="0 0 10 10"><g id="c" data-orchid-kind="cutout"><path d="M 1,1 L 9,1 5,9 Z"/></g></svg>\n' >"$tmp/probe.svg"
-reads_svg=false
-"$orchidc" check "$tmp/probe.svg" >/dev/null 2>&1 && reads_svg=true
-# Whether it reads a three-stroke part's data-orchid-modifiers (write_svg.h).
-sed 's|data-orchid-kind="cutout"><path d="M 1,1 L 9,1 5,9 Z"/>|data-orchid-kind="petal" data-orchid-modifiers=\x27[{"along": [[0, 0], [1, 1]]}]\x27><path d="M 5,9 L 5,1" data-orchid-stroke="axis"/><path d="M 5,9 L 3,5 5,1" data-orchid-stroke="left"/><path d="M 5,9 L 7,5 5,1" data-orchid-stroke="right"/>|' "$tmp/probe.svg" >"$tmp/modifiers.svg"
-reads_modifiers=false
-"$orchidc" check "$tmp/modifiers.svg" >/dev/null 2>&1 && reads_modifiers=true
-
 while read -r doc; do
   s=$(basename "$doc" .json)
   "$orchidc" build "$doc" -o "$tmp/$s.glb" 2>"$tmp/err" || { bad "$s: the sample does not build: $(cat "$tmp/err")"; continue; }
@@ -26,11 +15,6 @@ while read -r doc; do
   "$orchidc" convert "$tmp/$s.json" -o "$tmp/$s-again.json" && cmp -s "$tmp/$s.json" "$tmp/$s-again.json" &&
     ok "$s: the conversion converted again is the same bytes" || bad "$s: converting the conversion changed it"
   "$orchidc" convert "$doc" -o "$tmp/$s.svg" 2>"$tmp/err" || { bad "$s: convert to SVG failed: $(cat "$tmp/err")"; continue; }
-  $reads_svg || continue
-  if ! $reads_modifiers && grep -q data-orchid-modifiers "$tmp/$s.svg"; then
-    echo "skip $s: SVG back to JSON, since this orchidc's SVG reader does not read data-orchid-modifiers yet"
-    continue
-  fi
   "$orchidc" build "$tmp/$s.svg" -o "$tmp/$s-svg.glb" 2>"$tmp/err" || { bad "$s: the SVG does not build: $(cat "$tmp/err")"; continue; }
   "$orchidc" convert "$tmp/$s.svg" -o "$tmp/$s-svg.json" 2>"$tmp/err" || { bad "$s: SVG to JSON failed: $(cat "$tmp/err")"; continue; }
   "$orchidc" build "$tmp/$s-svg.json" -o "$tmp/$s-svg-json.glb" && cmp -s "$tmp/$s-svg.glb" "$tmp/$s-svg-json.glb" &&
@@ -38,7 +22,6 @@ while read -r doc; do
   "$orchidc" compare "$tmp/$s.glb" "$tmp/$s-svg.glb" --tolerance 1e-9 >"$tmp/out" 2>&1 &&
     ok "$s: the SVG builds the sample's glTF" || bad "$s: the SVG builds another flower: $(cat "$tmp/out")"
 done < <(samples)
-$reads_svg || echo "skip SVG back to JSON: this orchidc does not read SVG yet"
 
 doc=$root/samples/phalaenopsis.json ops=$root/samples/phalaenopsis.ops.json
 expect_exit "--ops files are merged into the written document" 0 "$orchidc" convert "$doc" --ops "$ops" -o "$tmp/merged.json"

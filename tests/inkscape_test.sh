@@ -49,23 +49,13 @@ done
 while IFS= read -r line; do
   case $line in "ok   "*) ok "${line#ok   }" ;; *) bad "${line#FAIL }" ;; esac
 done < <(python3 "$root/tests/inkscape_check.py" "$tmp" "${names[@]}" 2>&1)
-# The drawings as Inkscape saved them build the samples' flowers (when this orchidc reads
-# SVG, and the sample's fields: data-orchid-modifiers waits for the reader).
-printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10"><path d="M 1,1 L 9,1 5,9 Z"/></svg>\n' >"$tmp/probe.svg"
-if "$orchidc" check "$tmp/probe.svg" >/dev/null 2>&1; then
-  while read -r doc; do
-    s=$(basename "$doc" .json)
-    if grep -q data-orchid-modifiers "$tmp/$s.svg" && ! "$orchidc" check "$tmp/$s.svg" >/dev/null 2>&1; then
-      echo "skip $s: its Inkscape drawing is not built, since this orchidc's SVG reader does not read data-orchid-modifiers yet"
-      continue
-    fi
-    "$orchidc" build "$doc" -o "$tmp/$s.glb" && "$orchidc" build "$tmp/$s-saved.svg" -o "$tmp/$s-saved.glb" 2>"$tmp/err" &&
-      "$orchidc" compare "$tmp/$s.glb" "$tmp/$s-saved.glb" --tolerance 1e-9 >"$tmp/out" 2>&1 &&
-      ok "$s: the drawing Inkscape saved builds the sample's flower" ||
-      bad "$s: the drawing Inkscape saved builds another flower, or none: $(cat "$tmp/err" "$tmp/out" | head -3)"
-  done < <(samples)
-else
-  echo "skip building the drawings Inkscape saved: this orchidc does not read SVG yet"
-fi
+# The drawings as Inkscape saved them build the samples' flowers.
+while read -r doc; do
+  s=$(basename "$doc" .json)
+  "$orchidc" build "$doc" -o "$tmp/$s.glb" && "$orchidc" build "$tmp/$s-saved.svg" -o "$tmp/$s-saved.glb" 2>"$tmp/err" &&
+    "$orchidc" compare "$tmp/$s.glb" "$tmp/$s-saved.glb" --tolerance 1e-9 >"$tmp/out" 2>&1 &&
+    ok "$s: the drawing Inkscape saved builds the sample's flower" ||
+    bad "$s: the drawing Inkscape saved builds another flower, or none: $(cat "$tmp/err" "$tmp/out" | head -3)"
+done < <(samples)
 grep -v "/[^/]*\.svg:" "$tmp/warnings" | grep -q . && bad "Inkscape warns outside any file: $(grep -v '/[^/]*\.svg:' "$tmp/warnings" | head -3)"
 finish

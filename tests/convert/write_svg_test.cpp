@@ -117,7 +117,7 @@ TEST(WriteDocumentSvg, WritesAMetreDocumentsPageInCentimetres) {
       << svg;
 }
 
-// The samples, as documents; those with modifiers or without.
+// The samples, as documents; those with modifiers (data-orchid-modifiers) or without.
 std::vector<Document> samples(bool with_modifiers) {
   std::vector<Document> out;
   for (const auto& e : std::filesystem::recursive_directory_iterator(ORCHID_TEST_SAMPLES_DIR)) {
@@ -174,9 +174,8 @@ TEST(WriteDocumentSvg, EverySampleReadsBackAsTheSameDocument) {
   }
 }
 
-// The SVG reader does not read data-orchid-modifiers yet (document/svg_orchid_attributes.h):
-// enable this when it does.
-TEST(WriteDocumentSvg, DISABLED_EverySampleWithModifiersReadsBackAsTheSameDocument) {
+TEST(WriteDocumentSvg, EverySampleWithModifiersReadsBackAsTheSameDocument) {
+  EXPECT_GE(samples(true).size(), 4u);
   for (const Document& doc : samples(true)) expect_reads_back(doc);
 }
 
