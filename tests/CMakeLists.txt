@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_library(orchid_test_support STATIC support/shapes.cpp support/mesh_checks.cpp support/json_text.cpp
-            support/scratch_dir.cpp support/written.cpp support/documents.cpp support/fold_strip.cpp)
+            support/scratch_dir.cpp support/written.cpp support/documents.cpp support/fold_strip.cpp
+            support/same_document.cpp)
 target_include_directories(orchid_test_support PUBLIC support)
 target_link_libraries(orchid_test_support PUBLIC orchid GTest::gtest)
 
@@ -132,6 +133,8 @@ add_test(NAME signals COMMAND ${CMAKE_SOURCE_DIR}/tests/signals_test.sh ${ORCHID
 add_test(NAME hostile_inputs COMMAND ${CMAKE_SOURCE_DIR}/tests/hostile_inputs_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME svg_roundtrip COMMAND ${CMAKE_SOURCE_DIR}/tests/svg_roundtrip_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME outputs COMMAND ${CMAKE_SOURCE_DIR}/tests/outputs_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
+add_test(NAME convert COMMAND ${CMAKE_SOURCE_DIR}/tests/convert_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
+add_test(NAME inkscape_opens COMMAND ${CMAKE_SOURCE_DIR}/tests/inkscape_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 
 # Every reader has a fuzz target; here its corpus (samples, known-bad inputs, past
 # crashes, goldens) is replayed on every test run, and scripts/fuzz runs it under libFuzzer.
