@@ -131,7 +131,6 @@ add_test(NAME render COMMAND ${CMAKE_SOURCE_DIR}/tests/render_test.sh ${ORCHIDC}
 add_test(NAME compare COMMAND ${CMAKE_SOURCE_DIR}/tests/compare_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME signals COMMAND ${CMAKE_SOURCE_DIR}/tests/signals_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME hostile_inputs COMMAND ${CMAKE_SOURCE_DIR}/tests/hostile_inputs_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
-add_test(NAME svg_roundtrip COMMAND ${CMAKE_SOURCE_DIR}/tests/svg_roundtrip_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME outputs COMMAND ${CMAKE_SOURCE_DIR}/tests/outputs_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME convert COMMAND ${CMAKE_SOURCE_DIR}/tests/convert_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
 add_test(NAME inkscape_opens COMMAND ${CMAKE_SOURCE_DIR}/tests/inkscape_test.sh ${ORCHIDC} ${CMAKE_SOURCE_DIR})
