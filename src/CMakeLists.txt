@@ -78,6 +78,9 @@ orchid_stage(cutout SOURCES
 
 orchid_stage(surface SOURCES
   surface/bspline.cpp
+  surface/stroke_curve.cpp
+  surface/bspline_fit.cpp
+  surface/petal_rows.cpp
   surface/petal.cpp
   surface/labellum.cpp
   surface/chordal_axis.cpp

@@ -47,6 +47,8 @@ add_executable(orchid_tests
   cutout/foldable_areas_test.cpp
   cutout/fold_analysis_test.cpp
   surface/bspline_test.cpp
+  surface/bspline_fit_test.cpp
+  surface/petal_rows_test.cpp
   surface/petal_test.cpp
   surface/labellum_test.cpp
   surface/chordal_axis_test.cpp

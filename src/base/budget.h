@@ -8,7 +8,7 @@
 //
 // Budgets admit at least ten times the largest bundled sample (samples/, measured: the
 // largest file is 4994 bytes, the most outline points after resampling 619 over a
-// document and 254 in one part, the most triangles 17940 over a document, cattleya's, the most
+// document and 254 in one part, the most triangles 44940 over a document, cattleya's, the most
 // operations 10, phalaenopsis with its --ops file), so no real flower meets them.
 #pragma once
 
@@ -30,10 +30,14 @@ inline constexpr double kPartSurfacePoints = 4'000'000;      // interior lattice
 // A default detail puts at most this many points on an outline: the default, the
 // perimeter / 96 or the root of the area / 12, is finer for a sliver of no area.
 inline constexpr double kDefaultOutlinePoints = 1024;
-// A three-stroke part's surface is a fixed grid (surface/petal.h: resolution 30), about
-// this many triangles whatever its strokes. A profile labellum's grid follows its
-// ripple count (surface/labellum.h, labellum_triangles: 1770 to 130560 triangles).
-inline constexpr double kFixedSurfaceTriangles = 2000;
+// A three-stroke part's curves take as many spans as its strokes' detail needs to
+// follow them (surface/petal_rows.h), at most this many, and its mesh as many rows along
+// its axis, at most kPetalMeshRows, 30 steps across: at most 2 * 30 * 1023 = 61380
+// triangles (surface/petal.h, petal_triangles, counts them exactly). A profile
+// labellum's grid follows its ripple count (surface/labellum.h, labellum_triangles:
+// 1770 to 130560 triangles).
+inline constexpr std::size_t kPetalSpans = 256;
+inline constexpr std::size_t kPetalMeshRows = 1024;
 // The lines one part's folds and creases turn about become rows of its mesh's edges
 // (cutout/hinge_cut.h), cut where they cross one another: each fold is one segment and
 // a crease its line's, at most this many a part (8 curved creases of the most points).

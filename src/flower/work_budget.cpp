@@ -12,11 +12,16 @@
 #include "flower/part_limits.h"
 #include "geometry/polyline.h"
 #include "surface/labellum.h"
+#include "surface/petal.h"
 
 namespace orchid {
 
 WorkEstimate estimate_work(const Component& c) {
-  if (c.surface == SurfaceKind::ThreeStroke) return {0, budget::kFixedSurfaceTriangles};
+  // A three-stroke part's mesh follows its strokes' detail (surface/petal.h): its exact triangle count.
+  if (c.surface == SurfaceKind::ThreeStroke) {
+    if (c.axis.points.empty() || c.left.points.empty() || c.right.points.empty()) return {};  // refused when read
+    return {0, static_cast<double>(petal_triangles(c.axis.points, c.left.points, c.right.points))};
+  }
   // The labellum's grid follows its ripple (surface/labellum.h): its exact triangle count.
   if (c.surface == SurfaceKind::Profile) return {0, static_cast<double>(labellum_triangles(c.ripple_count))};
   const std::vector<Vec2>& ring = c.outline.points;

@@ -1,10 +1,13 @@
 // Three-stroke petals and sepals (orchid paper section 3.3). Readings of the paper: the
-// strokes are parameterised by arc length and matched at equal fractions; modifiers
-// displace control points toward the viewer (+z), as Fig. 2 (C) pulls them "upwards".
+// strokes are parameterised by arc length and matched at equal fractions, and their
+// curves' control points solved from them (surface/petal_rows.h) so that the surface's
+// edges and middle are the strokes drawn; modifiers displace control points toward the
+// viewer (+z), as Fig. 2 (C) pulls them "upwards".
 #include "surface/petal.h"
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "geometry/polyline.h"
 #include "geometry/ring_order.h"
@@ -24,87 +27,119 @@ double curve_at(std::vector<Vec2> curve, double x) {
   return curve.back().y;
 }
 
-// The edge stroke joined to the axis's base and tip where it stops short of them.
-std::vector<Vec2> joined(std::vector<Vec2> edge, const std::vector<Vec2>& axis) {
-  const double scale = std::max(distance(axis.front(), axis.back()), 1e-12);
-  if (distance(edge.front(), axis.front()) > 1e-9 * scale) edge.insert(edge.begin(), axis.front());
-  if (distance(edge.back(), axis.back()) > 1e-9 * scale) edge.push_back(axis.back());
-  return edge;
+// The control points across one row, from its left edge's (column 0) to its right
+// edge's, such that the uniform B-spline across passes through the axis's at the
+// middle knot: (C[m-1] + 4 C[m] + C[m+1]) / 6 = axis. C[m -+ 1] lie either side of the
+// axis along the direction bisecting the two edges' (as far as a third of the nearer
+// edge's distance on a side twice as far, so that the polygon across never doubles
+// back), and the middle point is moved to balance them; the rest run evenly to the edges.
+// A row whose edges are both on the axis (the base, the tip) is that one point.
+std::vector<Vec2> row_across(Vec2 l, Vec2 a, Vec2 r, std::size_t columns) {
+  const std::size_t m = columns / 2;
+  const auto h = static_cast<double>(m);
+  const Vec2 to_left = l - a, to_right = r - a;
+  const double left_far = length(to_left), right_far = length(to_right);
+  auto unit = [](Vec2 v) { return length(v) > 0 ? v * (1 / length(v)) : Vec2{0, 0}; };
+  Vec2 across = unit(unit(to_left) - unit(to_right));
+  if (length(across) == 0) across = unit(to_left);  // the edges on one side: wrongly drawn, refused by the caller
+  const double dl = std::min(left_far, 2 * right_far) / h, dr = std::min(right_far, 2 * left_far) / h;
+  const Vec2 near_left = a + across * dl, near_right = a - across * dr;
+  std::vector<Vec2> row(columns);
+  row[m] = a - across * ((dl - dr) / 4);
+  for (std::size_t j = 1; j <= m; ++j) {
+    const double f = static_cast<double>(j - 1) / (h - 1);
+    row[m - j] = lerp(near_left, l, f);
+    row[m + j] = lerp(near_right, r, f);
+  }
+  return row;
+}
+
+// The modifiers' displacement at fraction t along the axis and k across (-1 to 1).
+double lift(const std::vector<Modifier>& modifiers, double t, double k) {
+  double z = 0;
+  for (const Modifier& m : modifiers) {
+    if (m.curve.size() < 2) continue;
+    if (m.kind == Modifier::Kind::Along) {
+      z += curve_at(m.curve, t);
+    } else {
+      const double fade = t <= m.at ? t / m.at : (1 - t) / (1 - m.at);
+      z += fade * curve_at(m.curve, k);
+    }
+  }
+  return z;
 }
 
 }  // namespace
 
+std::size_t petal_triangles(const std::vector<Vec2>& axis, const std::vector<Vec2>& left,
+                            const std::vector<Vec2>& right, std::size_t resolution) {
+  return 2 * resolution * (fit_petal_rows(axis, left, right, resolution).mesh_rows - 1);
+}
+
 PetalSurface build_petal(const std::vector<Vec2>& axis, const std::vector<Vec2>& left_stroke,
                          const std::vector<Vec2>& right_stroke, const std::vector<Modifier>& modifiers,
-                         std::size_t rows, std::size_t columns, std::size_t resolution) {
-  const std::vector<Vec2> left = joined(left_stroke, axis), right = joined(right_stroke, axis);
+                         std::size_t columns, std::size_t resolution) {
+  if (columns < 5 || columns % 2 == 0 || resolution < 2)
+    throw std::invalid_argument("a petal's net needs an odd number of columns, at least 5, and 2 steps across");
+  PetalRows fit = fit_petal_rows(axis, left_stroke, right_stroke, resolution);
+  const std::size_t rows = fit.axis.size();
   const auto half = static_cast<double>(columns / 2);
   std::vector<Vec3> flat_net, net;
   for (std::size_t r = 0; r < rows; ++r) {
     const double t = static_cast<double>(r) / static_cast<double>(rows - 1);
-    const Vec2 a = point_at_fraction(axis, t), l = point_at_fraction(left, t), rt = point_at_fraction(right, t);
+    const std::vector<Vec2> row = row_across(fit.left[r], fit.axis[r], fit.right[r], columns);
     for (std::size_t c = 0; c < columns; ++c) {
       const double k = (static_cast<double>(c) - half) / half;  // -1 left edge .. 1 right edge
-      const Vec2 p = k < 0 ? lerp(a, l, -k) : lerp(a, rt, k);
-      double z = 0;
-      for (const Modifier& m : modifiers) {
-        if (m.curve.size() < 2) continue;
-        if (m.kind == Modifier::Kind::Along) {
-          z += curve_at(m.curve, t);
-        } else {
-          const double fade = t <= m.at ? t / m.at : (1 - t) / (1 - m.at);
-          z += fade * curve_at(m.curve, k);
-        }
-      }
-      flat_net.push_back({p.x, p.y, 0});
-      net.push_back({p.x, p.y, z});
+      flat_net.push_back({row[c].x, row[c].y, 0});
+      net.push_back({row[c].x, row[c].y, lift(modifiers, t, k)});
     }
   }
-  PetalSurface out{BSplineSurface(rows, columns, net).clamped(), {}, {}, {}};
-  const Mesh3 flat = BSplineSurface(rows, columns, flat_net).clamped().tessellate(resolution, resolution);
-  const Mesh3 warped = out.surface.tessellate(resolution, resolution);
+  const std::size_t along = fit.mesh_rows;
+  PetalSurface out{BSplineSurface(rows, columns, net).natural(), {}, {}, {}, std::move(fit)};
+  const Mesh3 flat = BSplineSurface(rows, columns, flat_net).natural().tessellate(resolution, along);
+  const Mesh3 warped = out.surface.tessellate(resolution, along);
   // The flat layout as a paper cutout (FlatMesh: the ring first), so that the fold
   // analysis and folds of a cutout apply to it unchanged. The grid's base and tip rows
   // collapse to one point each (both edges start and end on the axis) and are welded;
   // the ring is the right edge (u = 1) from base to tip, then the left edge (u = 0)
   // back: counter-clockwise for a left stroke drawn on the axis's left.
-  const auto n = static_cast<std::uint32_t>(resolution), w = n + 1;
-  auto index = [n](std::uint32_t j, std::uint32_t i) -> std::uint32_t {
+  const auto n = static_cast<std::uint32_t>(resolution), w = n + 1, nv = static_cast<std::uint32_t>(along);
+  auto index = [n, nv](std::uint32_t j, std::uint32_t i) -> std::uint32_t {
     if (j == 0) return 0;
-    if (j == n) return n;
+    if (j == nv) return nv;
     if (i == n) return j;
-    if (i == 0) return 2 * n - j;
-    return 2 * n + (j - 1) * (n - 1) + (i - 1);
+    if (i == 0) return 2 * nv - j;
+    return 2 * nv + (j - 1) * (n - 1) + (i - 1);
   };
-  const std::size_t count = 2 * static_cast<std::size_t>(n) + static_cast<std::size_t>(n - 1) * (n - 1);
+  const std::size_t count = 2 * static_cast<std::size_t>(nv) + static_cast<std::size_t>(nv - 1) * (n - 1);
   out.layout.vertices.resize(count);
-  out.layout.boundary_count = 2 * static_cast<std::size_t>(n);
+  out.layout.boundary_count = 2 * static_cast<std::size_t>(nv);
   out.mesh.positions.resize(count);
   out.mesh.normals.resize(count);
   out.mesh.uvs.resize(count);
-  for (std::uint32_t j = 0; j <= n; ++j)
+  for (std::uint32_t j = 0; j <= nv; ++j)
     for (std::uint32_t i = 0; i <= n; ++i) {
       const std::uint32_t from = j * w + i, to = index(j, i);
-      const bool edge = j == 0 || j == n;  // the welded base or tip: its right-edge copy speaks for it
+      const bool edge = j == 0 || j == nv;  // the welded base or tip: its right-edge copy speaks for it
       if (edge && i != n) continue;
       out.layout.vertices[to] = {flat.positions[from].x, flat.positions[from].y};
       out.mesh.positions[to] = warped.positions[from];
       out.mesh.normals[to] = warped.normals[from];
       out.mesh.uvs[to] = warped.uvs[from];
     }
-  for (std::uint32_t j = 0; j < n; ++j)
+  for (std::uint32_t j = 0; j < nv; ++j)
     for (std::uint32_t i = 0; i < n; ++i) {
       const std::uint32_t a = index(j, i), b = index(j, i + 1), c = index(j + 1, i), d = index(j + 1, i + 1);
       for (Triangle t : {Triangle{a, b, d}, Triangle{a, d, c}})
         if (t[0] != t[1] && t[1] != t[2] && t[2] != t[0]) out.layout.triangles.push_back(t);
     }
-  out.outline.assign(out.layout.vertices.begin(), out.layout.vertices.begin() + static_cast<std::ptrdiff_t>(n) * 2);
+  out.outline.assign(out.layout.vertices.begin(), out.layout.vertices.begin() + static_cast<std::ptrdiff_t>(nv) * 2);
   // Edges drawn on the wrong sides make a clockwise sheet, facing away: turned over, so
   // the layout is counter-clockwise as a cutout's is (the ring keeps its first vertex).
   out.mesh.triangles = out.layout.triangles;
   if (signed_area(out.outline) < 0) {
     reverse_ring(out.layout, out.mesh);
-    out.outline.assign(out.layout.vertices.begin(), out.layout.vertices.begin() + static_cast<std::ptrdiff_t>(n) * 2);
+    out.outline.assign(out.layout.vertices.begin(), out.layout.vertices.begin() + static_cast<std::ptrdiff_t>(nv) * 2);
     for (Vec3& normal : out.mesh.normals) normal = normal * -1;
   }
   return out;

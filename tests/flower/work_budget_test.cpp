@@ -49,6 +49,30 @@ TEST(WorkBudget, EstimatesAProfileLabellumByItsRippleAsItIsBuilt) {
   EXPECT_DOUBLE_EQ(estimate_work(doc->components[0]).triangles, 320.0 * 159);
 }
 
+TEST(WorkBudget, EstimatesAThreeStrokePartByItsStrokesDetailAsItIsBuilt) {
+  // A plain lens and a zigzag-edged one: the zigzag's fit takes more rows, counted exactly.
+  std::string zigzag = "[[0, 4]";
+  for (int k = 0; k <= 16; ++k) zigzag += ", [" + std::to_string(k % 2 ? -10 : -6) + ", " + std::to_string(6 + 2 * k) + "]";
+  zigzag += ", [0, 40]]";
+  double counted[2];
+  int i = 0;
+  for (const std::string& left : {std::string("[[0, 4], [-9, 16], [-8, 30], [0, 40]]"), zigzag}) {
+    std::string right = left;
+    for (std::size_t at = right.find("[-"); at != std::string::npos; at = right.find("[-", at)) right.erase(at + 1, 1);
+    const std::string doc = R"({"format": "orchid/1", "components": [{"id": "s", "kind": "sepal", "snap": false,
+      "axis": [[0, 4], [0, 40]], "left": )" + left + R"(, "right": )" + right + "}]}";
+    Problems problems;
+    auto read = test::read(doc, problems);
+    ASSERT_TRUE(read);
+    auto flower = test::build(doc, problems);
+    ASSERT_TRUE(flower) << (problems.size() ? problems.list()[0].message : "");
+    counted[i] = estimate_work(read->components[0]).triangles;
+    EXPECT_DOUBLE_EQ(counted[i], static_cast<double>(flower->parts.at(0).mesh.triangles.size()));
+    ++i;
+  }
+  EXPECT_GT(counted[1], 2 * counted[0]);
+}
+
 TEST(WorkBudget, RefusesTooManyOutlinePointsOverTheWholeDocument) {
   // Eight strips of about 8000 points each, 64000 together.
   const Problem p = only(squares(8, 1999, 0.5, 0, 1));

@@ -62,13 +62,13 @@ TEST(Arrange, KeepsAPetalDrawnOnTheRightOnTheRightAndPointsASepalsAxisUp) {
   ASSERT_TRUE(f) << format_problem(problems.list().at(0));
   EXPECT_NEAR(heading_of(part_named(*f, "p")), -80, 1e-9);
   EXPECT_NEAR(heading_of(part_named(*f, "p-mirror")), 80, 1e-9);
-  // The axis's tip (ring vertex `resolution` of a three-stroke layout) is straight above
+  // The axis's tip (the middle vertex of a three-stroke layout's ring) is straight above
   // the head, though the sheet's mean is not.
   const Part& s = part_named(*f, "s");
-  const Vec3 tip = s.mesh.positions[30];
+  const Vec3 tip = s.mesh.positions[s.flat.boundary_count / 2];
   EXPECT_NEAR(tip.x, 0, 1e-9);
   EXPECT_NEAR(tip.y, 27, 1e-9);  // snapped: the axis's base on the head
-  EXPECT_GT(std::fabs(part_direction(s, f->head).x), 1);
+  EXPECT_GT(std::fabs(part_direction(s, f->head).x), 0.5);
 }
 
 

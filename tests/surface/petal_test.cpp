@@ -5,7 +5,10 @@
 #include <cmath>
 #include <map>
 
+#include "base/budget.h"
+
 #include "geometry/polyline.h"
+#include "petal_shapes.h"
 
 namespace orchid {
 namespace {
@@ -24,8 +27,8 @@ TEST(BuildPetal, FollowsItsEdgeStrokesAndIsFlatWithoutModifiers) {
   const PetalSurface p = build_petal(kAxis, kLeft, kRight, {});
   Box2 box;
   for (Vec2 q : p.outline) box.add(q);
-  EXPECT_NEAR(box.lo.x, -8.6, 0.6);  // as wide as the strokes (the B-spline rounds their corners)
-  EXPECT_NEAR(box.hi.x, 8.6, 0.6);
+  EXPECT_NEAR(box.lo.x, -9, 0.05);  // as wide as the strokes: the mesh reaches their corners
+  EXPECT_NEAR(box.hi.x, 9, 0.05);
   EXPECT_GT(signed_area(p.outline), 0);  // counter-clockwise
   for (const Vec3& q : p.mesh.positions) EXPECT_EQ(q.z, 0);
   for (const Vec3& n : p.mesh.normals) EXPECT_NEAR(n.z, 1, 1e-9);  // facing the viewer
@@ -46,7 +49,7 @@ TEST(BuildPetal, CupsAcrossWhereTheModifierIsAndFadesTowardTheEnds) {
   const PetalSurface p = build_petal(kAxis, kLeft, kRight, {cup});
   const double edge = p.surface.point(0, 0.5).z, middle = p.surface.point(0.5, 0.5).z;
   EXPECT_GT(edge, 1.0);
-  EXPECT_LT(middle, 0.3 * edge);  // the B-spline rounds the V of the curve a little
+  EXPECT_LT(middle, 0.35 * edge);  // the B-spline rounds the V of the curve a little
   EXPECT_NEAR(p.surface.point(0, 0).z, 0, 1e-9);  // nothing at the base
   EXPECT_LT(p.surface.point(0, 0.9).z, edge);     // fading toward the tip
 }
@@ -65,10 +68,13 @@ TEST(BuildPetal, LaysItsSheetOutAsACutoutWithTheRingFirst) {
   Modifier cup;
   cup.kind = Modifier::Kind::Across;
   cup.curve = {{-1, 2}, {0, 0}, {1, 2}};
-  const PetalSurface p = build_petal(kAxis, kLeft, kRight, {cup}, 12, 7, 20);
+  const PetalSurface p = build_petal(kAxis, kLeft, kRight, {cup}, 7, 20);
   const FlatMesh& flat = p.layout;
-  ASSERT_EQ(flat.boundary_count, 40u);  // both edges, the base and tip welded
-  ASSERT_EQ(flat.vertices.size(), 40u + 19u * 19u);
+  const std::size_t rows = p.rows.mesh_rows;
+  ASSERT_GE(rows, 20u);
+  ASSERT_EQ(flat.boundary_count, 2 * rows);  // both edges, the base and tip welded
+  ASSERT_EQ(flat.vertices.size(), 2 * rows + (rows - 1) * 19u);
+  EXPECT_EQ(flat.triangles.size(), petal_triangles(kAxis, kLeft, kRight, 20));
   ASSERT_EQ(p.mesh.positions.size(), flat.vertices.size());
   EXPECT_EQ(p.mesh.triangles, flat.triangles);
   for (std::size_t i = 0; i < flat.boundary_count; ++i) EXPECT_EQ(p.outline[i], flat.vertices[i]);
@@ -104,6 +110,75 @@ TEST(BuildPetal, TurnsOverASheetWhoseEdgesAreDrawnOnTheWrongSides) {
     EXPECT_GT(cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]), 0);
   }
   for (const Vec3& n : p.mesh.normals) EXPECT_NEAR(n.z, 1, 1e-9);
+}
+
+// The farthest of the stroke's points, every 0.05 mm along it, from the surface's
+// iso-curve u (0 the left edge, 1/2 the middle, 1 the right edge), sampled at 4000 steps.
+double farthest_from_curve(const std::vector<Vec2>& stroke, const BSplineSurface& s, double u) {
+  std::vector<Vec2> curve;
+  for (int k = 0; k <= 4000; ++k) {
+    const Vec3 p = s.point(u, k / 4000.0);
+    curve.push_back({p.x, p.y});
+  }
+  double worst = 0;
+  for (std::size_t i = 0; i + 1 < stroke.size(); ++i) {
+    const int steps = std::max(1, static_cast<int>(std::ceil(distance(stroke[i], stroke[i + 1]) / 0.05)));
+    for (int k = 0; k <= steps; ++k) {
+      const Vec2 q = lerp(stroke[i], stroke[i + 1], static_cast<double>(k) / steps);
+      double nearest = INFINITY;
+      for (std::size_t j = 0; j + 1 < curve.size(); ++j) nearest = std::min(nearest, distance_to_segment(q, curve[j], curve[j + 1]));
+      worst = std::max(worst, nearest);
+    }
+  }
+  return worst;
+}
+
+// Issue 12, point 6: every point of the strokes lies within 1% of the petal's width of
+// the surface's edge or middle curve (before the strokes were fitted, the lens's edges
+// missed by 0.15 mm, the corner's by 0.99, the notch's by 2.21 and the zigzag's by 3.55).
+TEST(BuildPetal, PassesWithinOnePercentOfItsWidthOfEveryPointOfItsStrokes) {
+  for (const test::PetalShape& shape : test::petal_shapes()) {
+    const std::vector<Vec2> right = test::mirrored(shape.left);
+    const PetalSurface p = build_petal(test::kPetalAxis, shape.left, right, {});
+    const double limit = 0.01 * shape.width;
+    EXPECT_LT(farthest_from_curve(shape.left, p.surface, 0), limit) << shape.name;
+    EXPECT_LT(farthest_from_curve(right, p.surface, 1), limit) << shape.name;
+    EXPECT_LT(farthest_from_curve(test::kPetalAxis, p.surface, 0.5), limit) << shape.name;
+    // ...and the surface goes no farther out than the strokes do (no ringing past them).
+    for (int k = 0; k <= 400; ++k) EXPECT_GT(p.surface.point(0, k / 400.0).x, -shape.width / 2 - limit) << shape.name;
+    // The mesh's ring reaches the strokes' farthest points too.
+    Box2 box;
+    for (Vec2 q : p.outline) box.add(q);
+    EXPECT_NEAR(box.size().x, shape.width, 2 * limit) << shape.name;
+  }
+}
+
+// An axis off the middle of an asymmetric petal, and curved: the middle iso-curve is
+// still the axis drawn, and the layout never doubles back.
+TEST(BuildPetal, RunsItsMiddleAlongAnAxisOffCentre) {
+  const std::vector<Vec2> axis{{0, 0}, {2, 15}, {1, 30}, {0, 40}};
+  const std::vector<Vec2> left{{0, 0}, {-12, 12}, {-10, 30}, {0, 40}}, right{{0, 0}, {5, 14}, {3, 32}, {0, 40}};
+  const PetalSurface p = build_petal(axis, left, right, {});
+  EXPECT_LT(farthest_from_curve(axis, p.surface, 0.5), 0.01 * 17);
+  EXPECT_LT(farthest_from_curve(left, p.surface, 0), 0.01 * 17);
+  EXPECT_LT(farthest_from_curve(right, p.surface, 1), 0.01 * 17);
+  for (const Triangle& t : p.layout.triangles) {
+    const auto& v = p.layout.vertices;
+    EXPECT_GT(cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]), 0);
+  }
+}
+
+TEST(PetalTriangles, CountsTheMeshBuildPetalMakesAndStaysWithinItsBudget) {
+  for (const test::PetalShape& shape : test::petal_shapes()) {
+    const std::vector<Vec2> right = test::mirrored(shape.left);
+    const PetalSurface p = build_petal(test::kPetalAxis, shape.left, right, {});
+    EXPECT_EQ(p.mesh.triangles.size(), petal_triangles(test::kPetalAxis, shape.left, right)) << shape.name;
+  }
+  // A stroke of more detail than the budget allows: the most rows, not more.
+  std::vector<Vec2> jagged{{0, 0}};
+  for (int k = 0; k < 4000; ++k) jagged.push_back({k % 2 ? -10.0 : -6.0, 0.01 * k});
+  jagged.push_back({0, 40});
+  EXPECT_EQ(petal_triangles(test::kPetalAxis, jagged, test::mirrored(jagged)), 2 * 30 * (budget::kPetalMeshRows - 1));
 }
 
 }  // namespace

@@ -1,0 +1,111 @@
+// Fitting a petal's strokes (orchid paper section 3.3). Errors are measured at equal
+// fractions (a stroke point against its curve's point at the same fraction of the
+// length), which bounds the distance from the stroke to the curve and from the curve
+// to the stroke both, so a fit that rings between its samples counts as far off.
+#include "surface/petal_rows.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "base/budget.h"
+#include "surface/bspline_fit.h"
+#include "surface/stroke_curve.h"
+
+namespace orchid {
+namespace {
+
+constexpr std::size_t kFirstSpans = 8;
+constexpr std::size_t kChecksPerSpan = 8;  // fractions between the knots a fit is checked at, besides the stroke's points
+
+struct Stroke {
+  explicit Stroke(std::vector<Vec2> points) : curve(std::move(points)), fractions(curve.point_fractions()) {}
+  StrokeCurve curve;
+  std::vector<double> fractions;  // of its points
+};
+
+// The control points through the stroke's points at `spans` equal fractions.
+std::vector<Vec2> fitted(const Stroke& s, std::size_t spans) {
+  std::vector<Vec2> samples;
+  samples.reserve(spans + 1);
+  for (std::size_t k = 0; k <= spans; ++k) samples.push_back(s.curve.at(static_cast<double>(k) / static_cast<double>(spans)));
+  return interpolating_control_points(samples);
+}
+
+// The largest distance, at one fraction, of the stroke from the curve of `control`: at
+// the stroke's points and kChecksPerSpan fractions a span.
+double fit_error(const Stroke& s, const std::vector<Vec2>& control) {
+  double worst = 0;
+  for (std::size_t i = 0; i < s.fractions.size(); ++i)
+    worst = std::max(worst, distance(s.curve.points()[i], natural_bspline_point(control, s.fractions[i])));
+  const std::size_t checks = (control.size() - 1) * kChecksPerSpan;
+  for (std::size_t k = 1; k < checks; ++k) {
+    const double t = static_cast<double>(k) / static_cast<double>(checks);
+    worst = std::max(worst, distance(s.curve.at(t), natural_bspline_point(control, t)));
+  }
+  return worst;
+}
+
+// The same of the mesh's row of edges through the curve at `rows` equal steps. Stroke
+// and edges are both straight between the stroke's points and the steps, so their
+// distance is largest at one of those: checking them all is exact.
+double mesh_error(const Stroke& s, const std::vector<Vec2>& control, std::size_t rows) {
+  std::vector<Vec2> vertex(rows + 1);
+  for (std::size_t j = 0; j <= rows; ++j) vertex[j] = natural_bspline_point(control, static_cast<double>(j) / static_cast<double>(rows));
+  double worst = 0;
+  for (std::size_t j = 0; j <= rows; ++j)
+    worst = std::max(worst, distance(s.curve.at(static_cast<double>(j) / static_cast<double>(rows)), vertex[j]));
+  for (std::size_t i = 0; i < s.fractions.size(); ++i) {
+    const double x = s.fractions[i] * static_cast<double>(rows);
+    const std::size_t j = std::min(static_cast<std::size_t>(x), rows - 1);
+    const Vec2 on_mesh = lerp(vertex[j], vertex[j + 1], x - static_cast<double>(j));
+    worst = std::max(worst, distance(s.curve.points()[i], on_mesh));
+  }
+  return worst;
+}
+
+// The largest distance between the edges at one fraction, over 256 fractions.
+double width_of(const Stroke& left, const Stroke& right) {
+  double w = 0;
+  for (int k = 0; k <= 256; ++k) w = std::max(w, distance(left.curve.at(k / 256.0), right.curve.at(k / 256.0)));
+  return w;
+}
+
+}  // namespace
+
+std::vector<Vec2> joined_to_axis(std::vector<Vec2> edge, const std::vector<Vec2>& axis) {
+  const double scale = std::max(distance(axis.front(), axis.back()), 1e-12);
+  if (distance(edge.front(), axis.front()) > 1e-9 * scale) edge.insert(edge.begin(), axis.front());
+  if (distance(edge.back(), axis.back()) > 1e-9 * scale) edge.push_back(axis.back());
+  return edge;
+}
+
+PetalRows fit_petal_rows(const std::vector<Vec2>& axis, const std::vector<Vec2>& left, const std::vector<Vec2>& right,
+                         std::size_t min_mesh_rows) {
+  const std::array<Stroke, 3> strokes{Stroke(axis), Stroke(joined_to_axis(left, axis)), Stroke(joined_to_axis(right, axis))};
+  PetalRows out;
+  out.width = width_of(strokes[1], strokes[2]);
+  std::array<std::vector<Vec2>, 3> control;
+  for (std::size_t spans = std::min(kFirstSpans, budget::kPetalSpans);; spans = std::min(budget::kPetalSpans, spans + spans / 2)) {
+    out.error = 0;
+    for (std::size_t i = 0; i < 3; ++i) {
+      control[i] = fitted(strokes[i], spans);
+      out.error = std::max(out.error, fit_error(strokes[i], control[i]));
+    }
+    if (out.error <= kPetalFitTolerance * out.width || spans == budget::kPetalSpans) break;
+  }
+  const std::size_t spans = control[0].size() - 1;
+  for (std::size_t rows = std::clamp<std::size_t>(std::max(min_mesh_rows, 2 * spans), 1, budget::kPetalMeshRows);;
+       rows = std::min(budget::kPetalMeshRows, rows + (rows + 3) / 4)) {
+    out.mesh_rows = rows;
+    out.mesh_error = 0;
+    for (std::size_t i = 0; i < 3; ++i) out.mesh_error = std::max(out.mesh_error, mesh_error(strokes[i], control[i], rows));
+    if (out.mesh_error <= kPetalMeshTolerance * out.width || rows == budget::kPetalMeshRows) break;
+  }
+  out.axis = std::move(control[0]);
+  out.left = std::move(control[1]);
+  out.right = std::move(control[2]);
+  return out;
+}
+
+}  // namespace orchid

@@ -1,0 +1,43 @@
+// A three-stroke petal's axis and edges as uniform cubic B-splines sharing their knots,
+// their control points found from the strokes so that the curves are the strokes drawn
+// (orchid paper section 3.3): each stroke is sampled at equal fractions of its length
+// and interpolated there (surface/bspline_fit.h), with as many spans as its detail needs.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "geometry/vec.h"
+
+namespace orchid {
+
+// How closely a petal follows its strokes, as a fraction of its width (the largest
+// distance between its left and right strokes at the same fraction of their lengths):
+// every point of a stroke lies within kPetalFitTolerance of its curve's point at the
+// same fraction, and within kPetalMeshTolerance of the mesh's row of edges through it,
+// unless the spans or mesh rows reach their budgets (base/budget.h).
+inline constexpr double kPetalFitTolerance = 0.005;
+inline constexpr double kPetalMeshTolerance = 0.01;
+
+struct PetalRows {
+  // Control points, one a row of the net from the base to the tip, with natural ends
+  // (BSplineSurface::natural()): the curves start and end at their strokes' ends.
+  std::vector<Vec2> axis, left, right;
+  std::size_t mesh_rows = 0;  // the mesh's steps along the axis
+  double width = 0;
+  double error = 0;       // the largest distance of a stroke point from its curve's, at one fraction
+  double mesh_error = 0;  // the same from the mesh's rows of edges
+};
+
+// The edge strokes are first extended straight to the axis's base and tip where they
+// stop short of them ("extrapolated and clipped on the central axis"). Spans grow from 8
+// by half until every stroke is within kPetalFitTolerance (at most budget::kPetalSpans);
+// the mesh rows from the larger of `min_mesh_rows` and twice the spans until it is within
+// kPetalMeshTolerance (at most budget::kPetalMeshRows). Every stroke: at least 1 point.
+PetalRows fit_petal_rows(const std::vector<Vec2>& axis, const std::vector<Vec2>& left, const std::vector<Vec2>& right,
+                         std::size_t min_mesh_rows);
+
+// The edge stroke joined to the axis's base and tip where it stops short of them.
+std::vector<Vec2> joined_to_axis(std::vector<Vec2> edge, const std::vector<Vec2>& axis);
+
+}  // namespace orchid
