@@ -71,14 +71,44 @@ double width_of(const Stroke& left, const Stroke& right) {
   return w;
 }
 
-}  // namespace
-
-std::vector<Vec2> joined_to_axis(std::vector<Vec2> edge, const std::vector<Vec2>& axis) {
-  const double scale = std::max(distance(axis.front(), axis.back()), 1e-12);
-  if (distance(edge.front(), axis.front()) > 1e-9 * scale) edge.insert(edge.begin(), axis.front());
-  if (distance(edge.back(), axis.back()) > 1e-9 * scale) edge.push_back(axis.back());
-  return edge;
+// The three curves at `spans`, and their largest error.
+double fit_all(const std::array<Stroke, 3>& strokes, std::size_t spans, std::array<std::vector<Vec2>, 3>& control) {
+  double worst = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    control[i] = fitted(strokes[i], spans);
+    worst = std::max(worst, fit_error(strokes[i], control[i]));
+  }
+  return worst;
 }
+
+// The spans the strokes need: the first of 8, 12, 18... within `tolerance`, or, when
+// more spans stop bringing the curves nearer (the best of three tries not 10% better
+// than the best of the three before: jitter, or detail finer than the budget can follow,
+// which interpolation would only chase), the fewest within 25% of the best error seen,
+// and at most budget::kPetalSpans. Interpolation's error at a corner depends on where
+// the samples fall about it as well as on their spacing, so it is judged over tries.
+std::size_t needed_spans(const std::array<Stroke, 3>& strokes, double tolerance) {
+  std::array<std::vector<Vec2>, 3> control;
+  std::vector<std::pair<std::size_t, double>> tries;  // spans, error
+  auto best_of = [&](std::size_t from, std::size_t to) {
+    double best = INFINITY;
+    for (std::size_t k = from; k < to; ++k) best = std::min(best, tries[k].second);
+    return best;
+  };
+  for (std::size_t spans = std::min(kFirstSpans, budget::kPetalSpans);; spans = std::min(budget::kPetalSpans, spans + spans / 2)) {
+    tries.emplace_back(spans, fit_all(strokes, spans, control));
+    const std::size_t n = tries.size();
+    if (tries.back().second <= tolerance) return spans;
+    const bool stalled = n >= 6 && best_of(n - 3, n) > 0.9 * best_of(n - 6, n - 3);
+    if (stalled || spans == budget::kPetalSpans) {
+      const double best = best_of(0, n);
+      for (const auto& [s, error] : tries)
+        if (error <= 1.25 * best) return s;
+    }
+  }
+}
+
+}  // namespace
 
 PetalRows fit_petal_rows(const std::vector<Vec2>& axis, const std::vector<Vec2>& left, const std::vector<Vec2>& right,
                          std::size_t min_mesh_rows) {
@@ -86,26 +116,29 @@ PetalRows fit_petal_rows(const std::vector<Vec2>& axis, const std::vector<Vec2>&
   PetalRows out;
   out.width = width_of(strokes[1], strokes[2]);
   std::array<std::vector<Vec2>, 3> control;
-  for (std::size_t spans = std::min(kFirstSpans, budget::kPetalSpans);; spans = std::min(budget::kPetalSpans, spans + spans / 2)) {
-    out.error = 0;
-    for (std::size_t i = 0; i < 3; ++i) {
-      control[i] = fitted(strokes[i], spans);
-      out.error = std::max(out.error, fit_error(strokes[i], control[i]));
-    }
-    if (out.error <= kPetalFitTolerance * out.width || spans == budget::kPetalSpans) break;
-  }
-  const std::size_t spans = control[0].size() - 1;
+  const std::size_t spans = needed_spans(strokes, kPetalFitTolerance * out.width);
+  out.error = fit_all(strokes, spans, control);
+  // The mesh within its tolerance, or within the fit's error and the fit's tolerance
+  // more where the fit could not come nearer.
+  const double mesh_tolerance = std::max(kPetalMeshTolerance * out.width, out.error + kPetalFitTolerance * out.width);
   for (std::size_t rows = std::clamp<std::size_t>(std::max(min_mesh_rows, 2 * spans), 1, budget::kPetalMeshRows);;
        rows = std::min(budget::kPetalMeshRows, rows + (rows + 3) / 4)) {
     out.mesh_rows = rows;
     out.mesh_error = 0;
     for (std::size_t i = 0; i < 3; ++i) out.mesh_error = std::max(out.mesh_error, mesh_error(strokes[i], control[i], rows));
-    if (out.mesh_error <= kPetalMeshTolerance * out.width || rows == budget::kPetalMeshRows) break;
+    if (out.mesh_error <= mesh_tolerance || rows == budget::kPetalMeshRows) break;
   }
   out.axis = std::move(control[0]);
   out.left = std::move(control[1]);
   out.right = std::move(control[2]);
   return out;
+}
+
+std::vector<Vec2> joined_to_axis(std::vector<Vec2> edge, const std::vector<Vec2>& axis) {
+  const double scale = std::max(distance(axis.front(), axis.back()), 1e-12);
+  if (distance(edge.front(), axis.front()) > 1e-9 * scale) edge.insert(edge.begin(), axis.front());
+  if (distance(edge.back(), axis.back()) > 1e-9 * scale) edge.push_back(axis.back());
+  return edge;
 }
 
 }  // namespace orchid

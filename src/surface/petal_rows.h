@@ -15,7 +15,8 @@ namespace orchid {
 // distance between its left and right strokes at the same fraction of their lengths):
 // every point of a stroke lies within kPetalFitTolerance of its curve's point at the
 // same fraction, and within kPetalMeshTolerance of the mesh's row of edges through it,
-// unless the spans or mesh rows reach their budgets (base/budget.h).
+// unless the spans or mesh rows reach their budgets (base/budget.h) or the strokes hold
+// jitter or detail that more spans do not follow (fit_petal_rows).
 inline constexpr double kPetalFitTolerance = 0.005;
 inline constexpr double kPetalMeshTolerance = 0.01;
 
@@ -32,8 +33,12 @@ struct PetalRows {
 // The edge strokes are first extended straight to the axis's base and tip where they
 // stop short of them ("extrapolated and clipped on the central axis"). Spans grow from 8
 // by half until every stroke is within kPetalFitTolerance (at most budget::kPetalSpans);
-// the mesh rows from the larger of `min_mesh_rows` and twice the spans until it is within
-// kPetalMeshTolerance (at most budget::kPetalMeshRows). Every stroke: at least 1 point.
+// where more spans stop bringing the curves nearer (pen jitter, as the orchid paper
+// section 3 says the B-spline itself smooths, or teeth finer than the budget), the fewest
+// spans within 25% of the best error tried. The mesh rows grow from the larger of
+// `min_mesh_rows` and twice the spans until it is within kPetalMeshTolerance, or within
+// the fit's error plus kPetalFitTolerance (at most budget::kPetalMeshRows). Every
+// stroke: at least 1 point.
 PetalRows fit_petal_rows(const std::vector<Vec2>& axis, const std::vector<Vec2>& left, const std::vector<Vec2>& right,
                          std::size_t min_mesh_rows);
 

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "base/budget.h"
 #include "petal_shapes.h"
 #include "surface/bspline_fit.h"
@@ -53,14 +56,43 @@ TEST(FitPetalRows, ExtendsEdgesThatStopShortOfTheAxisStraightToItsEnds) {
   EXPECT_EQ(joined_to_axis({{0, 4}, {-3, 20}, {0, 40}}, axis).size(), 3u);  // already on it
 }
 
-TEST(FitPetalRows, StopsAtItsBudgetsForAStrokeOfEndlessDetail) {
+// A zigzag edge of 24 teeth: each try comes nearer, but the budget ends first.
+TEST(FitPetalRows, StopsAtItsBudgetForDetailItCannotReach) {
+  std::vector<Vec2> teeth{{0, 0}};
+  for (int k = 0; k <= 24; ++k) teeth.push_back({k % 2 ? -10.0 : -6.0, 4.0 + 32.0 * k / 24});
+  teeth.push_back({0, 40});
+  const PetalRows fit = fit_petal_rows(test::kPetalAxis, teeth, test::mirrored(teeth), 30);
+  EXPECT_EQ(fit.left.size(), budget::kPetalSpans + 1);
+  EXPECT_GT(fit.error, kPetalFitTolerance * fit.width);
+  EXPECT_LT(fit.error, 2 * kPetalFitTolerance * fit.width);  // still near
+  EXPECT_LE(fit.mesh_rows, budget::kPetalMeshRows);
+}
+
+// Pen jitter of +-0.15 mm on 2000 points of a lens 18 mm wide (0.8% of it, more than the
+// tolerance): more spans only chase it, so the fit keeps few, as smooth as the lens.
+TEST(FitPetalRows, SmoothsJitterRatherThanChaseIt) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> jitter(-0.15, 0.15);
+  std::vector<Vec2> left{{0, 0}};
+  for (int k = 1; k < 2000; ++k) {
+    const double t = k / 2000.0;
+    left.push_back({-9 * std::sin(M_PI * t) + jitter(random), 40 * t + jitter(random)});
+  }
+  left.push_back({0, 40});
+  const PetalRows fit = fit_petal_rows(test::kPetalAxis, left, test::mirrored(left), 30);
+  EXPECT_LE(fit.left.size() - 1, 27u);
+  EXPECT_LT(fit.error, 0.6);  // the jitter's own size, not the budget's worth of rows chasing it
+  EXPECT_LE(fit.mesh_rows, 60u);
+}
+
+// Teeth far finer than the budget's spans (4000 along 40 mm) are jitter to the fit too.
+TEST(FitPetalRows, SmoothsTeethFinerThanItsBudget) {
   std::vector<Vec2> jagged{{0, 0}};
   for (int k = 0; k < 4000; ++k) jagged.push_back({k % 2 ? -10.0 : -6.0, 0.01 * k});
   jagged.push_back({0, 40});
   const PetalRows fit = fit_petal_rows(test::kPetalAxis, jagged, test::mirrored(jagged), 30);
-  EXPECT_EQ(fit.left.size(), budget::kPetalSpans + 1);
-  EXPECT_EQ(fit.mesh_rows, budget::kPetalMeshRows);
-  EXPECT_GT(fit.error, kPetalFitTolerance * fit.width);
+  EXPECT_LT(fit.left.size() - 1, budget::kPetalSpans);
+  EXPECT_LT(fit.mesh_rows, budget::kPetalMeshRows);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <random>
 
 #include "base/budget.h"
 
@@ -168,17 +169,42 @@ TEST(BuildPetal, RunsItsMiddleAlongAnAxisOffCentre) {
   }
 }
 
+// A jittery hand (+-0.15 mm on 2000 points) still makes one sheet, every triangle of
+// its layout counter-clockwise, as near its strokes as the jitter allows.
+TEST(BuildPetal, MakesASheetOfJitteryStrokes) {
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> jitter(-0.15, 0.15);
+  std::vector<Vec2> left{{0, 0}}, right{{0, 0}};
+  for (int k = 1; k < 2000; ++k) {
+    const double t = k / 2000.0, x = 9 * std::sin(M_PI * t);
+    left.push_back({-x + jitter(random), 40 * t + jitter(random)});
+    right.push_back({x + jitter(random), 40 * t + jitter(random)});
+  }
+  left.push_back({0, 40});
+  right.push_back({0, 40});
+  const PetalSurface p = build_petal(test::kPetalAxis, left, right, {});
+  for (const Triangle& t : p.layout.triangles) {
+    const auto& v = p.layout.vertices;
+    ASSERT_GT(cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]), 0);
+  }
+  EXPECT_LT(farthest_from_curve(left, p.surface, 0), 0.6);
+}
+
 TEST(PetalTriangles, CountsTheMeshBuildPetalMakesAndStaysWithinItsBudget) {
   for (const test::PetalShape& shape : test::petal_shapes()) {
     const std::vector<Vec2> right = test::mirrored(shape.left);
     const PetalSurface p = build_petal(test::kPetalAxis, shape.left, right, {});
     EXPECT_EQ(p.mesh.triangles.size(), petal_triangles(test::kPetalAxis, shape.left, right)) << shape.name;
   }
-  // A stroke of more detail than the budget allows: the most rows, not more.
-  std::vector<Vec2> jagged{{0, 0}};
-  for (int k = 0; k < 4000; ++k) jagged.push_back({k % 2 ? -10.0 : -6.0, 0.01 * k});
-  jagged.push_back({0, 40});
-  EXPECT_EQ(petal_triangles(test::kPetalAxis, jagged, test::mirrored(jagged)), 2 * 30 * (budget::kPetalMeshRows - 1));
+  // Strokes of more detail than the budget follows: within its most rows.
+  for (int teeth : {24, 48, 4000}) {
+    std::vector<Vec2> jagged{{0, 0}};
+    for (int k = 0; k <= teeth; ++k) jagged.push_back({k % 2 ? -10.0 : -6.0, 4.0 + 32.0 * k / teeth});
+    jagged.push_back({0, 40});
+    const std::size_t n = petal_triangles(test::kPetalAxis, jagged, test::mirrored(jagged));
+    EXPECT_LE(n, 2 * 30 * (budget::kPetalMeshRows - 1)) << teeth;
+    EXPECT_EQ(n, build_petal(test::kPetalAxis, jagged, test::mirrored(jagged), {}).mesh.triangles.size()) << teeth;
+  }
 }
 
 }  // namespace
