@@ -9,6 +9,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "base/budget.h"
 #include "geometry/polyline.h"
 #include "geometry/ring_order.h"
 
@@ -69,11 +70,55 @@ double lift(const std::vector<Modifier>& modifiers, double t, double k) {
   return z;
 }
 
+// The net of the fitted rows, flat (`modifiers` null) or lifted by the modifiers.
+BSplineSurface petal_net(const PetalRows& fit, std::size_t columns, const std::vector<Modifier>* modifiers) {
+  const std::size_t rows = fit.axis.size();
+  const auto half = static_cast<double>(columns / 2);
+  std::vector<Vec3> net;
+  for (std::size_t r = 0; r < rows; ++r) {
+    const double t = static_cast<double>(r) / static_cast<double>(rows - 1);
+    const std::vector<Vec2> row = row_across(fit.left[r], fit.axis[r], fit.right[r], columns);
+    for (std::size_t c = 0; c < columns; ++c) {
+      const double k = (static_cast<double>(c) - half) / half;  // -1 left edge .. 1 right edge
+      net.push_back({row[c].x, row[c].y, modifiers ? lift(*modifiers, t, k) : 0});
+    }
+  }
+  return BSplineSurface(rows, columns, std::move(net)).natural();
+}
+
+// Whether a flat mesh has triangles turning both ways: a sheet that turns over.
+bool turns_over(const Mesh3& flat) {
+  bool positive = false, negative = false;
+  for (const Triangle& t : flat.triangles) {
+    const Vec3& a = flat.positions[t[0]];
+    const double z = cross(flat.positions[t[1]] - a, flat.positions[t[2]] - a).z;
+    positive = positive || z > 0;
+    negative = negative || z < 0;
+  }
+  return positive && negative;
+}
+
+// The strokes' fitted rows and the flat mesh they make. Where an edge runs across its
+// rows nearly as fast as along them (the teeth of a shallow zigzag), the mesh following
+// every tooth can turn over: then the fit is made again with two thirds the spans, down
+// to 8, smoother and nearer one sheet (if it still turns over, the part is refused).
+PetalRows sheet_rows(const std::vector<Vec2>& axis, const std::vector<Vec2>& left, const std::vector<Vec2>& right,
+                     std::size_t columns, std::size_t resolution, Mesh3& flat) {
+  for (std::size_t most = budget::kPetalSpans;;) {
+    PetalRows fit = fit_petal_rows(axis, left, right, resolution, most);
+    flat = petal_net(fit, columns, nullptr).tessellate(resolution, fit.mesh_rows);
+    const std::size_t spans = fit.axis.size() - 1;
+    if (spans <= 8 || !turns_over(flat)) return fit;
+    most = std::max<std::size_t>(8, spans * 2 / 3);
+  }
+}
+
 }  // namespace
 
 std::size_t petal_triangles(const std::vector<Vec2>& axis, const std::vector<Vec2>& left,
-                            const std::vector<Vec2>& right, std::size_t resolution) {
-  return 2 * resolution * (fit_petal_rows(axis, left, right, resolution).mesh_rows - 1);
+                            const std::vector<Vec2>& right, std::size_t columns, std::size_t resolution) {
+  Mesh3 flat;
+  return 2 * resolution * (sheet_rows(axis, left, right, columns, resolution, flat).mesh_rows - 1);
 }
 
 PetalSurface build_petal(const std::vector<Vec2>& axis, const std::vector<Vec2>& left_stroke,
@@ -81,22 +126,10 @@ PetalSurface build_petal(const std::vector<Vec2>& axis, const std::vector<Vec2>&
                          std::size_t columns, std::size_t resolution) {
   if (columns < 5 || columns % 2 == 0 || resolution < 2)
     throw std::invalid_argument("a petal's net needs an odd number of columns, at least 5, and 2 steps across");
-  PetalRows fit = fit_petal_rows(axis, left_stroke, right_stroke, resolution);
-  const std::size_t rows = fit.axis.size();
-  const auto half = static_cast<double>(columns / 2);
-  std::vector<Vec3> flat_net, net;
-  for (std::size_t r = 0; r < rows; ++r) {
-    const double t = static_cast<double>(r) / static_cast<double>(rows - 1);
-    const std::vector<Vec2> row = row_across(fit.left[r], fit.axis[r], fit.right[r], columns);
-    for (std::size_t c = 0; c < columns; ++c) {
-      const double k = (static_cast<double>(c) - half) / half;  // -1 left edge .. 1 right edge
-      flat_net.push_back({row[c].x, row[c].y, 0});
-      net.push_back({row[c].x, row[c].y, lift(modifiers, t, k)});
-    }
-  }
+  Mesh3 flat;
+  PetalRows fit = sheet_rows(axis, left_stroke, right_stroke, columns, resolution, flat);
   const std::size_t along = fit.mesh_rows;
-  PetalSurface out{BSplineSurface(rows, columns, net).natural(), {}, {}, {}, std::move(fit)};
-  const Mesh3 flat = BSplineSurface(rows, columns, flat_net).natural().tessellate(resolution, along);
+  PetalSurface out{petal_net(fit, columns, &modifiers), {}, {}, {}, std::move(fit)};
   const Mesh3 warped = out.surface.tessellate(resolution, along);
   // The flat layout as a paper cutout (FlatMesh: the ring first), so that the fold
   // analysis and folds of a cutout apply to it unchanged. The grid's base and tip rows

@@ -25,7 +25,9 @@ struct PetalSurface {
 // boundary columns are the edges' control points and the surface's middle iso-curve
 // (u = 1/2) is the axis's curve, so that the petal is the shape drawn (orchid paper
 // section 3.3). Between them the columns run evenly toward the edges. The mesh is
-// `resolution` steps across and the fit's mesh rows along.
+// `resolution` steps across and the fit's mesh rows along; where it would turn over
+// (an edge running across its rows, as a shallow zigzag's teeth do), the strokes are
+// fitted again with fewer spans (surface/petal.cpp).
 // An `across` modifier displaces the row at its fraction along the axis by its curve
 // (x from -1, the left edge, to 1, the right), fading linearly to zero toward both ends
 // of the axis; an `along` modifier displaces every row by its curve at that row's
@@ -33,10 +35,10 @@ struct PetalSurface {
 PetalSurface build_petal(const std::vector<Vec2>& axis, const std::vector<Vec2>& left, const std::vector<Vec2>& right,
                          const std::vector<Modifier>& modifiers, std::size_t columns = 7, std::size_t resolution = 30);
 
-// The triangles build_petal makes of these strokes, exactly (its base and tip rows
-// collapse to a point, leaving one triangle a step): 2 resolution (mesh rows - 1), at
-// most 2 resolution (budget::kPetalMeshRows - 1).
+// The triangles build_petal makes of these strokes with these columns and resolution,
+// exactly (its base and tip rows collapse to a point, leaving one triangle a step):
+// 2 resolution (mesh rows - 1), at most 2 resolution (budget::kPetalMeshRows - 1).
 std::size_t petal_triangles(const std::vector<Vec2>& axis, const std::vector<Vec2>& left,
-                            const std::vector<Vec2>& right, std::size_t resolution = 30);
+                            const std::vector<Vec2>& right, std::size_t columns = 7, std::size_t resolution = 30);
 
 }  // namespace orchid

@@ -85,9 +85,9 @@ double fit_all(const std::array<Stroke, 3>& strokes, std::size_t spans, std::arr
 // more spans stop bringing the curves nearer (the best of three tries not 10% better
 // than the best of the three before: jitter, or detail finer than the budget can follow,
 // which interpolation would only chase), the fewest within 25% of the best error seen,
-// and at most budget::kPetalSpans. Interpolation's error at a corner depends on where
+// and at most `most`. Interpolation's error at a corner depends on where
 // the samples fall about it as well as on their spacing, so it is judged over tries.
-std::size_t needed_spans(const std::array<Stroke, 3>& strokes, double tolerance) {
+std::size_t needed_spans(const std::array<Stroke, 3>& strokes, double tolerance, std::size_t most) {
   std::array<std::vector<Vec2>, 3> control;
   std::vector<std::pair<std::size_t, double>> tries;  // spans, error
   auto best_of = [&](std::size_t from, std::size_t to) {
@@ -95,12 +95,12 @@ std::size_t needed_spans(const std::array<Stroke, 3>& strokes, double tolerance)
     for (std::size_t k = from; k < to; ++k) best = std::min(best, tries[k].second);
     return best;
   };
-  for (std::size_t spans = std::min(kFirstSpans, budget::kPetalSpans);; spans = std::min(budget::kPetalSpans, spans + spans / 2)) {
+  for (std::size_t spans = std::min(kFirstSpans, most);; spans = std::min(most, spans + spans / 2)) {
     tries.emplace_back(spans, fit_all(strokes, spans, control));
     const std::size_t n = tries.size();
     if (tries.back().second <= tolerance) return spans;
     const bool stalled = n >= 6 && best_of(n - 3, n) > 0.9 * best_of(n - 6, n - 3);
-    if (stalled || spans == budget::kPetalSpans) {
+    if (stalled || spans == most) {
       const double best = best_of(0, n);
       for (const auto& [s, error] : tries)
         if (error <= 1.25 * best) return s;
@@ -111,12 +111,12 @@ std::size_t needed_spans(const std::array<Stroke, 3>& strokes, double tolerance)
 }  // namespace
 
 PetalRows fit_petal_rows(const std::vector<Vec2>& axis, const std::vector<Vec2>& left, const std::vector<Vec2>& right,
-                         std::size_t min_mesh_rows) {
+                         std::size_t min_mesh_rows, std::size_t most_spans) {
   const std::array<Stroke, 3> strokes{Stroke(axis), Stroke(joined_to_axis(left, axis)), Stroke(joined_to_axis(right, axis))};
   PetalRows out;
   out.width = width_of(strokes[1], strokes[2]);
   std::array<std::vector<Vec2>, 3> control;
-  const std::size_t spans = needed_spans(strokes, kPetalFitTolerance * out.width);
+  const std::size_t spans = needed_spans(strokes, kPetalFitTolerance * out.width, std::clamp<std::size_t>(most_spans, 1, budget::kPetalSpans));
   out.error = fit_all(strokes, spans, control);
   // The mesh within its tolerance, or within the fit's error and the fit's tolerance
   // more where the fit could not come nearer.

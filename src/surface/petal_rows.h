@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "base/budget.h"
 #include "geometry/vec.h"
 
 namespace orchid {
@@ -38,9 +39,10 @@ struct PetalRows {
 // spans within 25% of the best error tried. The mesh rows grow from the larger of
 // `min_mesh_rows` and twice the spans until it is within kPetalMeshTolerance, or within
 // the fit's error plus kPetalFitTolerance (at most budget::kPetalMeshRows). Every
-// stroke: at least 1 point.
+// stroke: at least 1 point. `most_spans` lowers the budget (surface/petal.cpp: where
+// the sheet would turn over).
 PetalRows fit_petal_rows(const std::vector<Vec2>& axis, const std::vector<Vec2>& left, const std::vector<Vec2>& right,
-                         std::size_t min_mesh_rows);
+                         std::size_t min_mesh_rows, std::size_t most_spans = budget::kPetalSpans);
 
 // The edge stroke joined to the axis's base and tip where it stops short of them.
 std::vector<Vec2> joined_to_axis(std::vector<Vec2> edge, const std::vector<Vec2>& axis);

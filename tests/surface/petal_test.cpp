@@ -75,7 +75,7 @@ TEST(BuildPetal, LaysItsSheetOutAsACutoutWithTheRingFirst) {
   ASSERT_GE(rows, 20u);
   ASSERT_EQ(flat.boundary_count, 2 * rows);  // both edges, the base and tip welded
   ASSERT_EQ(flat.vertices.size(), 2 * rows + (rows - 1) * 19u);
-  EXPECT_EQ(flat.triangles.size(), petal_triangles(kAxis, kLeft, kRight, 20));
+  EXPECT_EQ(flat.triangles.size(), petal_triangles(kAxis, kLeft, kRight, 7, 20));
   ASSERT_EQ(p.mesh.positions.size(), flat.vertices.size());
   EXPECT_EQ(p.mesh.triangles, flat.triangles);
   for (std::size_t i = 0; i < flat.boundary_count; ++i) EXPECT_EQ(p.outline[i], flat.vertices[i]);
@@ -147,6 +147,10 @@ TEST(BuildPetal, PassesWithinOnePercentOfItsWidthOfEveryPointOfItsStrokes) {
     EXPECT_LT(farthest_from_curve(test::kPetalAxis, p.surface, 0.5), limit) << shape.name;
     // ...and the surface goes no farther out than the strokes do (no ringing past them).
     for (int k = 0; k <= 400; ++k) EXPECT_GT(p.surface.point(0, k / 400.0).x, -shape.width / 2 - limit) << shape.name;
+    for (const Triangle& t : p.layout.triangles) {  // one sheet
+      const auto& v = p.layout.vertices;
+      ASSERT_GT(cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]), 0) << shape.name;
+    }
     // The mesh's ring reaches the strokes' farthest points too.
     Box2 box;
     for (Vec2 q : p.outline) box.add(q);
@@ -188,6 +192,21 @@ TEST(BuildPetal, MakesASheetOfJitteryStrokes) {
     ASSERT_GT(cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]), 0);
   }
   EXPECT_LT(farthest_from_curve(left, p.surface, 0), 0.6);
+}
+
+// A shallow zigzag of 24 teeth runs across its rows nearly as fast as along: followed
+// tooth by tooth (256 spans) its sheet turns over, so it is fitted with fewer, one sheet.
+TEST(BuildPetal, FitsFewerSpansWhereFollowingEveryToothWouldTurnTheSheetOver) {
+  std::vector<Vec2> teeth{{0, 0}};
+  for (int k = 0; k <= 24; ++k) teeth.push_back({k % 2 ? -10.0 : -6.0, 4.0 + 32.0 * k / 24});
+  teeth.push_back({0, 40});
+  EXPECT_EQ(fit_petal_rows(test::kPetalAxis, teeth, test::mirrored(teeth), 30).left.size(), budget::kPetalSpans + 1);
+  const PetalSurface p = build_petal(test::kPetalAxis, teeth, test::mirrored(teeth), {});
+  EXPECT_LT(p.rows.left.size(), budget::kPetalSpans / 2);
+  for (const Triangle& t : p.layout.triangles) {
+    const auto& v = p.layout.vertices;
+    ASSERT_GT(cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]), 0);
+  }
 }
 
 TEST(PetalTriangles, CountsTheMeshBuildPetalMakesAndStaysWithinItsBudget) {
