@@ -8,7 +8,7 @@
 //
 // Budgets admit at least ten times the largest bundled sample (samples/, measured: the
 // largest file is 4994 bytes, the most outline points after resampling 619 over a
-// document and 254 in one part, the most triangles 44940 over a document, cattleya's, the most
+// document and 254 in one part, the most triangles 17940 over a document, cattleya's, the most
 // operations 10, phalaenopsis with its --ops file), so no real flower meets them.
 #pragma once
 

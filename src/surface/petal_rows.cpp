@@ -1,6 +1,7 @@
-// Fitting a petal's strokes (orchid paper section 3.3). Errors are measured at equal
-// fractions (a stroke point against its curve's point at the same fraction of the
-// length), which bounds the distance from the stroke to the curve and from the curve
+// Fitting a petal's strokes (orchid paper section 3.3), each read as the smooth curve
+// through its drawn points (surface/stroke_curve.h). Errors are measured at equal
+// fractions (a stroke's point against its fitted curve's point at the same fraction of
+// the length), which bounds the distance from the stroke to the curve and from the curve
 // to the stroke both, so a fit that rings between its samples counts as far off.
 #include "surface/petal_rows.h"
 
@@ -16,12 +17,15 @@ namespace orchid {
 namespace {
 
 constexpr std::size_t kFirstSpans = 8;
+constexpr double kSnapToAxis = 0.01;  // of the axis's chord
 constexpr std::size_t kChecksPerSpan = 8;  // fractions between the knots a fit is checked at, besides the stroke's points
 
 struct Stroke {
-  explicit Stroke(std::vector<Vec2> points) : curve(std::move(points)), fractions(curve.point_fractions()) {}
+  explicit Stroke(std::vector<Vec2> points)
+      : curve(std::move(points)), fractions(curve.point_fractions()), path_fractions(curve.path_fractions()) {}
   StrokeCurve curve;
-  std::vector<double> fractions;  // of its points
+  std::vector<double> fractions;       // of its drawn points
+  std::vector<double> path_fractions;  // of its flattened curve's points
 };
 
 // The control points through the stroke's points at `spans` equal fractions.
@@ -46,20 +50,20 @@ double fit_error(const Stroke& s, const std::vector<Vec2>& control) {
   return worst;
 }
 
-// The same of the mesh's row of edges through the curve at `rows` equal steps. Stroke
-// and edges are both straight between the stroke's points and the steps, so their
-// distance is largest at one of those: checking them all is exact.
+// The same of the mesh's row of edges through the curve at `rows` equal steps. The
+// stroke's flattened curve (StrokeCurve::path) and the edges are both straight between
+// their points, so their distance is largest at one of those: checking them all is exact.
 double mesh_error(const Stroke& s, const std::vector<Vec2>& control, std::size_t rows) {
   std::vector<Vec2> vertex(rows + 1);
   for (std::size_t j = 0; j <= rows; ++j) vertex[j] = natural_bspline_point(control, static_cast<double>(j) / static_cast<double>(rows));
   double worst = 0;
   for (std::size_t j = 0; j <= rows; ++j)
     worst = std::max(worst, distance(s.curve.at(static_cast<double>(j) / static_cast<double>(rows)), vertex[j]));
-  for (std::size_t i = 0; i < s.fractions.size(); ++i) {
-    const double x = s.fractions[i] * static_cast<double>(rows);
+  for (std::size_t i = 0; i < s.path_fractions.size(); ++i) {
+    const double x = s.path_fractions[i] * static_cast<double>(rows);
     const std::size_t j = std::min(static_cast<std::size_t>(x), rows - 1);
     const Vec2 on_mesh = lerp(vertex[j], vertex[j + 1], x - static_cast<double>(j));
-    worst = std::max(worst, distance(s.curve.points()[i], on_mesh));
+    worst = std::max(worst, distance(s.curve.path()[i], on_mesh));
   }
   return worst;
 }
@@ -121,7 +125,7 @@ PetalRows fit_petal_rows(const std::vector<Vec2>& axis, const std::vector<Vec2>&
   // The mesh within its tolerance, or within the fit's error and the fit's tolerance
   // more where the fit could not come nearer.
   const double mesh_tolerance = std::max(kPetalMeshTolerance * out.width, out.error + kPetalFitTolerance * out.width);
-  for (std::size_t rows = std::clamp<std::size_t>(std::max(min_mesh_rows, 2 * spans), 1, budget::kPetalMeshRows);;
+  for (std::size_t rows = std::clamp<std::size_t>(std::max(min_mesh_rows, spans), 1, budget::kPetalMeshRows);;
        rows = std::min(budget::kPetalMeshRows, rows + (rows + 3) / 4)) {
     out.mesh_rows = rows;
     out.mesh_error = 0;
@@ -136,8 +140,19 @@ PetalRows fit_petal_rows(const std::vector<Vec2>& axis, const std::vector<Vec2>&
 
 std::vector<Vec2> joined_to_axis(std::vector<Vec2> edge, const std::vector<Vec2>& axis) {
   const double scale = std::max(distance(axis.front(), axis.back()), 1e-12);
-  if (distance(edge.front(), axis.front()) > 1e-9 * scale) edge.insert(edge.begin(), axis.front());
-  if (distance(edge.back(), axis.back()) > 1e-9 * scale) edge.push_back(axis.back());
+  // An end drawn within kSnapToAxis of the axis's is meant there: moved onto it, rather
+  // than joined by a hairpin a hand did not mean (paphiopedilum's sepal stops 0.2 mm
+  // past its axis's tip, 0.5% of the axis).
+  if (distance(edge.front(), axis.front()) <= kSnapToAxis * scale) {
+    edge.front() = axis.front();
+  } else {
+    edge.insert(edge.begin(), axis.front());
+  }
+  if (distance(edge.back(), axis.back()) <= kSnapToAxis * scale) {
+    edge.back() = axis.back();
+  } else {
+    edge.push_back(axis.back());
+  }
   return edge;
 }
 

@@ -24,15 +24,55 @@ TEST(StrokeCurve, FindsThePointAtAFractionOfItsLength) {
   EXPECT_EQ(StrokeCurve({{1, 2}, {1, 2}}).at(0.5), (Vec2{1, 2}));  // no length
 }
 
+// A stroke of few points is a smooth curve through them: it passes every drawn point at
+// its fraction and turns little between them, with no corner at a point.
+TEST(StrokeCurve, IsSmoothThroughTheFewPointsDrawn) {
+  std::vector<Vec2> lens;
+  for (int k = 0; k <= 6; ++k) lens.push_back({-9 * std::sin(M_PI * k / 6.0), 40 * k / 6.0});
+  const StrokeCurve s(lens);
+  EXPECT_GT(s.length(), 43.0);  // longer than the polyline's 42.5: round between the points
+  for (std::size_t i = 0; i < lens.size(); ++i) EXPECT_NEAR(distance(s.at(s.point_fractions()[i]), lens[i]), 0, 1e-9);
+  double most = 0;
+  const std::vector<Vec2>& path = s.path();
+  for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+    const Vec2 a = path[i] - path[i - 1], b = path[i + 1] - path[i];
+    most = std::max(most, std::atan2(std::abs(cross(a, b)), dot(a, b)));
+  }
+  EXPECT_LT(most * 180 / M_PI, 2.0);  // the polyline turns 30 degrees at each point
+  double farthest = 0;
+  for (Vec2 p : path) farthest = std::max(farthest, -p.x);
+  EXPECT_LT(farthest, 9.05);  // no overshoot past the widest point drawn
+}
+
+// A corner drawn as one (a turn past kStrokeCornerDegrees, or past kStrokeKinkDegrees
+// between straight sides) stays a corner, its sides straight; a gentler turn between
+// turning neighbours is smooth.
+TEST(StrokeCurve, KeepsACornerDrawnAsACorner) {
+  const StrokeCurve shoulders({{0, 0}, {-10, 5}, {-10, 35}, {0, 40}});  // turns 63 degrees
+  for (Vec2 p : shoulders.path()) {
+    if (p.y >= 5 && p.y <= 35) {
+      EXPECT_NEAR(p.x, -10, 1e-9);
+    }
+  }
+  const StrokeCurve corner({{0, 0}, {-10, 20}, {0, 40}});  // 53 degrees between straight sides
+  EXPECT_NEAR(corner.length(), 2 * std::sqrt(500.0), 1e-9);
+  const StrokeCurve bend({{0, 0}, {-6, 8}, {-9, 20}, {-6, 32}, {0, 40}});  // 23 and 28 degrees
+  EXPECT_GT(bend.length(), 41.0);
+  EXPECT_GT(bend.path().size(), 100u);
+}
+
 TEST(FitPetalRows, FollowsEachStrokeWithinItsToleranceAndNoFurther) {
   for (const test::PetalShape& shape : test::petal_shapes()) {
     const PetalRows fit = fit_petal_rows(test::kPetalAxis, shape.left, test::mirrored(shape.left), 30);
-    EXPECT_NEAR(fit.width, shape.width, 0.01 * shape.width) << shape.name;  // measured at 257 fractions
+    // Measured at 257 fractions of the smooth curves through the drawn points: as wide as
+    // the points, or a little wider where the curve rounds out between them.
+    EXPECT_GT(fit.width, 0.98 * shape.width) << shape.name;
+    EXPECT_LT(fit.width, 1.07 * shape.width) << shape.name;
     EXPECT_LE(fit.error, kPetalFitTolerance * fit.width) << shape.name;
     EXPECT_LE(fit.mesh_error, kPetalMeshTolerance * fit.width) << shape.name;
     EXPECT_EQ(fit.axis.size(), fit.left.size());
     EXPECT_EQ(fit.right.size(), fit.left.size());
-    EXPECT_GE(fit.mesh_rows, 2 * (fit.left.size() - 1));
+    EXPECT_GE(fit.mesh_rows, fit.left.size() - 1);
     // A check of the reported error: the stroke's points at their fractions.
     const StrokeCurve left(shape.left);
     const std::vector<double> at = left.point_fractions();

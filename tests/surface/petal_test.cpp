@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <random>
 
@@ -18,6 +20,50 @@ const std::vector<Vec2> kAxis{{0, 4}, {0, 40}};
 const std::vector<Vec2> kLeft{{0, 4}, {-9, 16}, {-8, 30}, {0, 40}};
 const std::vector<Vec2> kRight{{0, 4}, {9, 16}, {8, 30}, {0, 40}};
 
+// The farthest of the stroke's drawn points from the surface's iso-curve u (0 the left
+// edge, 1/2 the middle, 1 the right edge), sampled at 4000 steps.
+double farthest_from_curve(const std::vector<Vec2>& stroke, const BSplineSurface& s, double u) {
+  std::vector<Vec2> curve;
+  for (int k = 0; k <= 4000; ++k) {
+    const Vec3 p = s.point(u, k / 4000.0);
+    curve.push_back({p.x, p.y});
+  }
+  double worst = 0;
+  for (Vec2 q : stroke) {
+    double nearest = INFINITY;
+    for (std::size_t j = 0; j + 1 < curve.size(); ++j) nearest = std::min(nearest, distance_to_segment(q, curve[j], curve[j + 1]));
+    worst = std::max(worst, nearest);
+  }
+  return worst;
+}
+
+// The farthest any point of `ring` lies outside the convex hull of `drawn`.
+double beyond_hull(std::vector<Vec2> drawn, const std::vector<Vec2>& ring) {
+  std::sort(drawn.begin(), drawn.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::vector<Vec2> hull;  // counter-clockwise, by the monotone chain
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t start = hull.size();
+    for (Vec2 p : drawn) {
+      while (hull.size() >= start + 2 && cross(hull.back() - hull[hull.size() - 2], p - hull.back()) <= 0) hull.pop_back();
+      hull.push_back(p);
+    }
+    hull.pop_back();
+    std::reverse(drawn.begin(), drawn.end());
+  }
+  double worst = 0;
+  for (Vec2 q : ring) {
+    bool inside = true;
+    double nearest = INFINITY;
+    for (std::size_t i = 0; i < hull.size(); ++i) {
+      const Vec2 a = hull[i], b = hull[(i + 1) % hull.size()];
+      inside = inside && cross(b - a, q - a) >= -1e-9;
+      nearest = std::min(nearest, distance_to_segment(q, a, b));
+    }
+    if (!inside) worst = std::max(worst, nearest);
+  }
+  return worst;
+}
+
 TEST(BuildPetal, RunsFromTheBaseToTheTipOfItsAxis) {
   const PetalSurface p = build_petal(kAxis, kLeft, kRight, {});
   EXPECT_NEAR(length(p.surface.point(0.5, 0) - Vec3{0, 4, 0}), 0, 1e-9);   // the base
@@ -26,10 +72,15 @@ TEST(BuildPetal, RunsFromTheBaseToTheTipOfItsAxis) {
 
 TEST(BuildPetal, FollowsItsEdgeStrokesAndIsFlatWithoutModifiers) {
   const PetalSurface p = build_petal(kAxis, kLeft, kRight, {});
+  // Through the points drawn, a smooth curve: a little wider than they are (the edge
+  // still heading out at (-9, 16)), and as wide on both sides.
+  EXPECT_LT(farthest_from_curve(kLeft, p.surface, 0), 0.01 * 18);
+  EXPECT_LT(farthest_from_curve(kRight, p.surface, 1), 0.01 * 18);
   Box2 box;
   for (Vec2 q : p.outline) box.add(q);
-  EXPECT_NEAR(box.lo.x, -9, 0.05);  // as wide as the strokes: the mesh reaches their corners
-  EXPECT_NEAR(box.hi.x, 9, 0.05);
+  EXPECT_LT(box.lo.x, -9);
+  EXPECT_GT(box.lo.x, -9 - 0.04 * 18);
+  EXPECT_NEAR(box.hi.x, -box.lo.x, 1e-9);
   EXPECT_GT(signed_area(p.outline), 0);  // counter-clockwise
   for (const Vec3& q : p.mesh.positions) EXPECT_EQ(q.z, 0);
   for (const Vec3& n : p.mesh.normals) EXPECT_NEAR(n.z, 1, 1e-9);  // facing the viewer
@@ -113,49 +164,56 @@ TEST(BuildPetal, TurnsOverASheetWhoseEdgesAreDrawnOnTheWrongSides) {
   for (const Vec3& n : p.mesh.normals) EXPECT_NEAR(n.z, 1, 1e-9);
 }
 
-// The farthest of the stroke's points, every 0.05 mm along it, from the surface's
-// iso-curve u (0 the left edge, 1/2 the middle, 1 the right edge), sampled at 4000 steps.
-double farthest_from_curve(const std::vector<Vec2>& stroke, const BSplineSurface& s, double u) {
-  std::vector<Vec2> curve;
-  for (int k = 0; k <= 4000; ++k) {
-    const Vec3 p = s.point(u, k / 4000.0);
-    curve.push_back({p.x, p.y});
-  }
-  double worst = 0;
-  for (std::size_t i = 0; i + 1 < stroke.size(); ++i) {
-    const int steps = std::max(1, static_cast<int>(std::ceil(distance(stroke[i], stroke[i + 1]) / 0.05)));
-    for (int k = 0; k <= steps; ++k) {
-      const Vec2 q = lerp(stroke[i], stroke[i + 1], static_cast<double>(k) / steps);
-      double nearest = INFINITY;
-      for (std::size_t j = 0; j + 1 < curve.size(); ++j) nearest = std::min(nearest, distance_to_segment(q, curve[j], curve[j + 1]));
-      worst = std::max(worst, nearest);
-    }
-  }
-  return worst;
-}
-
-// Issue 12, point 6: every point of the strokes lies within 1% of the petal's width of
-// the surface's edge or middle curve (before the strokes were fitted, the lens's edges
-// missed by 0.15 mm, the corner's by 0.99, the notch's by 2.21 and the zigzag's by 3.55).
+// Issue 12, point 6: every drawn point of the strokes lies within 1% of the petal's
+// width of the surface's edge or middle curve (on main, each stroke sampled at 12
+// fractions as control points, the drawn points missed by: the lens 0.15 mm, the corner
+// 0.99, the notch 1.7, the zigzag 3.55).
 TEST(BuildPetal, PassesWithinOnePercentOfItsWidthOfEveryPointOfItsStrokes) {
   for (const test::PetalShape& shape : test::petal_shapes()) {
     const std::vector<Vec2> right = test::mirrored(shape.left);
     const PetalSurface p = build_petal(test::kPetalAxis, shape.left, right, {});
     const double limit = 0.01 * shape.width;
-    EXPECT_LT(farthest_from_curve(shape.left, p.surface, 0), limit) << shape.name;
+    const double left_miss = farthest_from_curve(shape.left, p.surface, 0);
+    EXPECT_LT(left_miss, limit) << shape.name;
     EXPECT_LT(farthest_from_curve(right, p.surface, 1), limit) << shape.name;
     EXPECT_LT(farthest_from_curve(test::kPetalAxis, p.surface, 0.5), limit) << shape.name;
-    // ...and the surface goes no farther out than the strokes do (no ringing past them).
-    for (int k = 0; k <= 400; ++k) EXPECT_GT(p.surface.point(0, k / 400.0).x, -shape.width / 2 - limit) << shape.name;
+    // ...and the mesh's ring bulges little past the points drawn: a smooth curve through
+    // them, not ringing past them.
+    std::vector<Vec2> drawn = shape.left;
+    drawn.insert(drawn.end(), right.begin(), right.end());
+    const double bulge = beyond_hull(drawn, p.outline);
+    EXPECT_LT(bulge, 0.04 * shape.width) << shape.name;
     for (const Triangle& t : p.layout.triangles) {  // one sheet
       const auto& v = p.layout.vertices;
       ASSERT_GT(cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]), 0) << shape.name;
     }
-    // The mesh's ring reaches the strokes' farthest points too.
-    Box2 box;
-    for (Vec2 q : p.outline) box.add(q);
-    EXPECT_NEAR(box.size().x, shape.width, 2 * limit) << shape.name;
+    std::printf("%-18s miss %.4f mm (%.2f%% of width), bulge %.3f mm, spans %zu, triangles %zu\n", shape.name, left_miss,
+                100 * left_miss / shape.width, bulge, p.rows.left.size() - 1, p.mesh.triangles.size());
   }
+}
+
+// A lens drawn with 7 points is smooth between them, as a designer expects: no facet
+// corner at a drawn point (the ring turns less than 10 degrees at each vertex but the
+// base and the tip), and no ringing past the points drawn.
+TEST(BuildPetal, IsSmoothBetweenTheFewPointsOfALens) {
+  std::vector<Vec2> left;
+  for (int k = 0; k <= 6; ++k) left.push_back({-9 * std::sin(M_PI * k / 6.0), 40 * k / 6.0});
+  const std::vector<Vec2> right = test::mirrored(left);
+  const PetalSurface p = build_petal(test::kPetalAxis, left, right, {});
+  const std::vector<Vec2>& ring = p.outline;
+  const std::size_t n = ring.size(), tip = n / 2;
+  double most = 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    if (i == tip) continue;
+    const Vec2 a = ring[i] - ring[i - 1], b = ring[(i + 1) % n] - ring[i];
+    most = std::max(most, std::atan2(std::abs(cross(a, b)), dot(a, b)) * 180 / M_PI);
+  }
+  EXPECT_LT(most, 10);
+  std::vector<Vec2> drawn = left;
+  drawn.insert(drawn.end(), right.begin(), right.end());
+  EXPECT_LT(beyond_hull(drawn, ring), 0.02 * 18);
+  EXPECT_LT(farthest_from_curve(left, p.surface, 0), 0.01 * 18);
+  std::printf("lens of 7 points: most turn %.2f degrees, bulge %.4f mm\n", most, beyond_hull(drawn, ring));
 }
 
 // An axis off the middle of an asymmetric petal, and curved: the middle iso-curve is
