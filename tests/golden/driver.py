@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """Golden-file driver: runs orchidc on every case and compares with golden/.
 
-Cases:
+Cases (a document is <stem>.json, or <stem>.svg: a drawing):
   golden/samples/<stem>-expected.gltf   orchidc build samples/<stem>.json -o X.gltf
   golden/cutouts/<stem>-expected.gltf   orchidc build samples/cutouts/<stem>.json -o X.gltf
   golden/errors/<stem>-expected.txt     orchidc check tests/data/bad/<stem>.json: the exit
                                         code and every line it prints, exactly
   golden/folded/<stem>-expected.gltf    orchidc build samples/folded/<stem>.json -o X.gltf
   golden/analysis/<stem>-expected.json  orchidc analyze samples/{cutouts,folded}/<stem>.json -o X.json, exactly
+                                        (and of the drawings in samples/)
   golden/analysis/<stem>-expected.svg   orchidc analyze samples/{cutouts,folded}/<stem>.json -o X.svg, exactly
   golden/renders/<stem>-expected.png    orchidc render SAMPLE --size 320x240 (three-quarter,
                                         final), compared by `orchidc compare` with its default
@@ -107,21 +108,23 @@ def main():
     failures, count = 0, 0
     with tempfile.TemporaryDirectory() as tmp:
         cases = []
-        def stems(folder):  # documents, not operations files
-            return sorted(f[:-5] for f in os.listdir(os.path.join(root, folder))
-                          if f.endswith(".json") and not f.endswith(".ops.json"))
+        def stems(folder):  # documents (JSON, or SVG drawings), not operations files
+            return sorted((f.rsplit(".", 1)[0], f) for f in os.listdir(os.path.join(root, folder))
+                          if f.endswith((".json", ".svg")) and not f.endswith(".ops.json"))
         for folder, case in (("samples", "samples"), ("samples/cutouts", "cutouts"), ("samples/folded", "folded")):
-            for stem in stems(folder):
-                cases.append(("gltf", stem, f"{folder}/{stem}.json", f"golden/{case}/{stem}-expected.gltf"))
-        for folder in ("samples/cutouts", "samples/folded"):
-            for stem in stems(folder):
-                for ext in ("json", "svg"):
-                    cases.append(("analysis", stem, f"{folder}/{stem}.json", f"golden/analysis/{stem}-expected.{ext}"))
+            for stem, name in stems(folder):
+                cases.append(("gltf", stem, f"{folder}/{name}", f"golden/{case}/{stem}-expected.gltf"))
         for folder in ("samples", "samples/cutouts", "samples/folded"):
-            for stem in stems(folder):
-                cases.append(("render", stem, f"{folder}/{stem}.json", f"golden/renders/{stem}-expected.png"))
-        for stem in stems("tests/data/bad"):
-            cases.append(("error", stem, f"tests/data/bad/{stem}.json", f"golden/errors/{stem}-expected.txt"))
+            for stem, name in stems(folder):
+                if folder == "samples" and name.endswith(".json"):
+                    continue  # the species' analyses are the cutouts' and folded samples' own; drawings get theirs
+                for ext in ("json", "svg"):
+                    cases.append(("analysis", stem, f"{folder}/{name}", f"golden/analysis/{stem}-expected.{ext}"))
+        for folder in ("samples", "samples/cutouts", "samples/folded"):
+            for stem, name in stems(folder):
+                cases.append(("render", stem, f"{folder}/{name}", f"golden/renders/{stem}-expected.png"))
+        for stem, name in stems("tests/data/bad"):
+            cases.append(("error", stem, f"tests/data/bad/{name}", f"golden/errors/{stem}-expected.txt"))
         for kind, stem, source, golden in cases:
             count += 1
             if kind in COMMANDS:
