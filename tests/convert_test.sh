@@ -23,6 +23,19 @@ while read -r doc; do
     ok "$s: the SVG builds the sample's glTF" || bad "$s: the SVG builds another flower: $(cat "$tmp/out")"
 done < <(samples)
 
+# The drawings among the samples (SVG, as Inkscape saved them): their JSON conversion builds
+# the same glTF bytes, and that JSON converted back to SVG builds them too.
+while read -r svg; do
+  s=$(basename "$svg" .svg)
+  "$orchidc" build "$svg" -o "$tmp/$s.glb" 2>"$tmp/err" || { bad "$s: the drawing does not build: $(cat "$tmp/err")"; continue; }
+  "$orchidc" convert "$svg" -o "$tmp/$s.json" 2>"$tmp/err" || { bad "$s: convert to JSON failed: $(cat "$tmp/err")"; continue; }
+  "$orchidc" build "$tmp/$s.json" -o "$tmp/$s-json.glb" && cmp -s "$tmp/$s.glb" "$tmp/$s-json.glb" &&
+    ok "$s: the drawing's JSON conversion builds the same glTF bytes" || bad "$s: the drawing's JSON conversion builds another glTF"
+  "$orchidc" convert "$tmp/$s.json" -o "$tmp/$s-back.svg" && "$orchidc" build "$tmp/$s-back.svg" -o "$tmp/$s-back.glb" &&
+    cmp -s "$tmp/$s.glb" "$tmp/$s-back.glb" &&
+    ok "$s: converted back to SVG it builds the same glTF bytes" || bad "$s: converted back to SVG it builds another glTF"
+done < <(find "$root/samples" -name '*.svg' | sort)
+
 doc=$root/samples/phalaenopsis.json ops=$root/samples/phalaenopsis.ops.json
 expect_exit "--ops files are merged into the written document" 0 "$orchidc" convert "$doc" --ops "$ops" -o "$tmp/merged.json"
 n=$(python3 -c 'import json, sys; print(len(json.load(open(sys.argv[1])).get("operations", [])))' "$tmp/merged.json")
