@@ -36,6 +36,9 @@ add_executable(orchid_tests
   document/read_document_test.cpp
   document/schema_test.cpp
   preprocess/outline_test.cpp
+  preprocess/smooth_stroke_test.cpp
+  preprocess/stroke_corners_test.cpp
+  cutout/jittery_strokes_test.cpp
   cutout/lattice_test.cpp
   cutout/cutout_surface_test.cpp
   cutout/hinge_cut_test.cpp

@@ -49,7 +49,7 @@ double outline_spacing(const Component& c) {
   const std::vector<Vec2>& input = c.outline.points;
   // A sliver's root of the area / 12 is far finer than its length: keep the default to
   // at most kDefaultOutlinePoints points (a sliver of 20 x 1e-7 asked for 480000).
-  double wanted = c.detail ? *c.detail : std::max(default_spacing(input), perimeter(input) / budget::kDefaultOutlinePoints);
+  double wanted = c.detail ? *c.detail : std::max(default_spacing(input), drawn_perimeter(input) / budget::kDefaultOutlinePoints);
   if (!(wanted > 0)) wanted = 1;  // no length: prepare_outline says why
   return effective_spacing(input, wanted);
 }
@@ -64,7 +64,7 @@ std::optional<double> limited_spacing(const Document& doc, const Component& c, c
     doc.problem(problems, detail_at, c.id, message);
     return std::nullopt;
   };
-  const double outline_points = perimeter(input) / spacing;  // 0 / 0 only for a single point, refused later
+  const double outline_points = drawn_perimeter(input) / spacing;  // 0 / 0 only for a single point, refused later
   if (outline_points > limits.max_outline_points)
     return refuse("a detail of " + message_number(spacing) + " would put " + count_text(outline_points) +
                   " points on the outline, more than the limit of " + count_text(limits.max_outline_points));

@@ -11,6 +11,7 @@
 #include "cgal/ring_is_simple.h"
 #include "geometry/polyline.h"
 #include "geometry/ring_crossing.h"
+#include "preprocess/smooth_stroke.h"
 
 namespace orchid {
 namespace {
@@ -28,54 +29,75 @@ std::vector<Vec2> pick(const std::vector<Vec2>& ring, const std::vector<std::siz
   return out;
 }
 
-}  // namespace
+// Where `stroke` crosses itself, in the input's numbering: `original` maps the points
+// of the ring it was made of to the input's, and stroke.source its edges to that ring's.
+OutlineProblem crossing_problem(const SmoothedStroke& stroke, std::size_t ring_size,
+                                const std::vector<std::size_t>& original) {
+  OutlineProblem problem{OutlineProblem::Kind::SelfCrossing, 0, 0, {}, "the outline touches or crosses itself"};
+  const auto c = find_ring_crossing(stroke.ring);
+  if (!c) return problem;
+  const std::size_t a = stroke.source[c->edge_a], b = stroke.source[c->edge_b];
+  problem.point = original[a];
+  problem.other_point = original[b];
+  problem.where = c->where;
+  problem.message = "the outline crosses itself at " + format_point(c->where) + ": the edge from point " +
+                    std::to_string(original[a]) + " to point " + std::to_string(original[(a + 1) % ring_size]) +
+                    " meets the edge from point " + std::to_string(original[b]) + " to point " +
+                    std::to_string(original[(b + 1) % ring_size]) + " (points count from 0)";
+  return problem;
+}
 
-double default_spacing(const std::vector<Vec2>& input) {
-  const double by_perimeter = perimeter(input) / 96.0;
-  const double by_area = std::sqrt(std::fabs(signed_area(input))) / 12.0;
+// The spacing of default_spacing, measured on `ring` as it is.
+double spacing_of(const std::vector<Vec2>& ring) {
+  const double by_perimeter = perimeter(ring) / 96.0;
+  const double by_area = std::sqrt(std::fabs(signed_area(ring))) / 12.0;
   return by_area > 0 ? std::min(by_perimeter, by_area) : by_perimeter;
 }
 
+}  // namespace
+
+double drawn_perimeter(const std::vector<Vec2>& input) {
+  const double raw = spacing_of(input);
+  return raw > 0 ? perimeter(smooth_stroke(input, raw).ring) : perimeter(input);
+}
+
+double default_spacing(const std::vector<Vec2>& input) {
+  const double raw = spacing_of(input);
+  return raw > 0 ? spacing_of(smooth_stroke(input, raw).ring) : raw;
+}
+
 double effective_spacing(const std::vector<Vec2>& input, double requested) {
-  return std::min(requested, perimeter(input) / 32.0);
+  return std::min(requested, drawn_perimeter(input) / 32.0);
 }
 
 std::variant<PreparedOutline, OutlineProblem> prepare_outline(const std::vector<Vec2>& input, double requested) {
   const double spacing = effective_spacing(input, requested);
-  std::vector<Vec2> ring = input;
-  const std::vector<std::size_t> original = remove_repeated_points(ring);
-  if (ring.size() < 3) {
+  std::vector<Vec2> raw = input;
+  const std::vector<std::size_t> original = remove_repeated_points(raw);
+  if (raw.size() < 3) {
     return OutlineProblem{OutlineProblem::Kind::TooFewPoints, 0, 0, {},
-                          "an outline needs at least 3 distinct points, this one has " + std::to_string(ring.size())};
+                          "an outline needs at least 3 distinct points, this one has " + std::to_string(raw.size())};
   }
   // Points that all lie on one line enclose nothing; say so rather than "crosses".
   Box2 box;
-  for (Vec2 p : ring) box.add(p);
+  for (Vec2 p : raw) box.add(p);
   const double diag = length(box.size());
   std::size_t far = 0;
-  for (std::size_t i = 1; i < ring.size(); ++i)
-    if (distance(ring[i], ring[0]) > distance(ring[far], ring[0])) far = i;
+  for (std::size_t i = 1; i < raw.size(); ++i)
+    if (distance(raw[i], raw[0]) > distance(raw[far], raw[0])) far = i;
   double off_line = 0;
-  for (Vec2 p : ring) off_line = std::max(off_line, distance_to_segment(p, ring[0], ring[far]));
+  for (Vec2 p : raw) off_line = std::max(off_line, distance_to_segment(p, raw[0], raw[far]));
   if (!(off_line > 1e-9 * diag)) {
     return OutlineProblem{OutlineProblem::Kind::ZeroArea, 0, 0, {},
                           "the outline encloses no area (its points lie on a line)"};
   }
-  if (!ring_is_simple(ring)) {
-    OutlineProblem problem{OutlineProblem::Kind::SelfCrossing, 0, 0, {}, "the outline touches or crosses itself"};
-    if (auto c = find_ring_crossing(ring)) {
-      const std::size_t n = ring.size();
-      problem.point = original[c->edge_a];
-      problem.other_point = original[c->edge_b];
-      problem.where = c->where;
-      problem.message = "the outline crosses itself at " + format_point(c->where) + ": the edge from point " +
-                        std::to_string(original[c->edge_a]) + " to point " +
-                        std::to_string(original[(c->edge_a + 1) % n]) + " meets the edge from point " +
-                        std::to_string(original[c->edge_b]) + " to point " +
-                        std::to_string(original[(c->edge_b + 1) % n]) + " (points count from 0)";
-    }
-    return problem;
-  }
+  // Jitter finer than the smoothing scale is smoothed away before the self-crossing
+  // test, so a tablet's stroke that crosses itself only in its jitter is accepted; if
+  // smoothing closes a neck the stroke had open, the stroke is taken as drawn.
+  SmoothedStroke stroke = smooth_stroke(raw, spacing);
+  if (stroke.smoothed && !ring_is_simple(stroke.ring) && ring_is_simple(raw)) stroke = as_drawn(raw);
+  if (!ring_is_simple(stroke.ring)) return crossing_problem(stroke, raw.size(), original);
+  std::vector<Vec2> ring = std::move(stroke.ring);
   const double area = signed_area(ring);
   if (!(std::fabs(area) > 1e-12 * diag * diag))
     return OutlineProblem{OutlineProblem::Kind::ZeroArea, 0, 0, {}, "the outline encloses no area"};

@@ -26,19 +26,27 @@ struct OutlineProblem {
   std::string message;
 };
 
-// Removes repeated points, refuses fewer than three distinct points, a zero area or a
-// self-crossing, orients the ring counter-clockwise, simplifies it with
+// Removes repeated points, refuses fewer than three distinct points or a zero area,
+// smooths a dense stroke (preprocess/smooth_stroke.h), refuses a self-crossing of what
+// results (numbered as the input), orients the ring counter-clockwise, simplifies it with
 // Douglas-Peucker (tolerance spacing / 10 or sqrt(area) / 200 if that is smaller,
 // halved while the simplification would make the ring cross itself) and resamples it to equal spacing (corners kept), using
 // effective_spacing(input, spacing). `spacing` must be positive and finite.
 std::variant<PreparedOutline, OutlineProblem> prepare_outline(const std::vector<Vec2>& input, double spacing);
 
-// A default spacing for an outline: its perimeter over 96 (the analysis example of
+// The outline's perimeter with a tablet's jitter smoothed away (smooth_stroke at the
+// scale of the spacing default_spacing would give the stroke as drawn): the length the
+// user meant, which jitter can inflate several times. perimeter(input) for a stroke
+// drawn with few points.
+double drawn_perimeter(const std::vector<Vec2>& input);
+
+// A default spacing for an outline, measured on the stroke smoothed as drawn_perimeter
+// smooths it: its perimeter over 96 (the analysis example of
 // DESIGN.md shows a 96-point outline), or a twelfth of the square root of its area if
 // that is finer, so that a jagged outline with a long perimeter keeps its shape.
 double default_spacing(const std::vector<Vec2>& input);
 
-// The spacing actually used for a requested one: at most a 32nd of the perimeter,
+// The spacing actually used for a requested one: at most a 32nd of drawn_perimeter,
 // so that a detail as coarse as the outline itself cannot flatten it.
 double effective_spacing(const std::vector<Vec2>& input, double requested);
 

@@ -1,0 +1,42 @@
+// Smoothing of a hand-drawn stroke before it is simplified and resampled, sculpture
+// paper section 6.3: the outline's points are to be "evenly spaced and relatively
+// smooth". A tablet samples a stroke far more densely than the outline's spacing and
+// adds jitter at that fine scale, which the per-vertex corner test of resample_ring
+// would keep (every jittery vertex turns by more than 30 degrees) and which can even
+// make the stroke cross itself.
+//
+// Only a dense stroke is smoothed: one whose typical point is nearer its neighbour than
+// the smoothing scale. A stroke drawn with few points (each a point the user placed)
+// is taken exactly as drawn.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "geometry/vec.h"
+
+namespace orchid {
+
+// The Gaussian's sigma for an outline resampled `spacing` apart: half the spacing.
+double smoothing_scale(double spacing);
+
+// True when the stroke's median edge is shorter than smoothing_scale(spacing).
+bool is_dense_stroke(const std::vector<Vec2>& ring, double spacing);
+
+struct SmoothedStroke {
+  std::vector<Vec2> ring;           // the input itself when it was not dense
+  std::vector<std::size_t> source;  // for each point, the input edge (from point i to i + 1) it came from
+  bool smoothed = false;
+};
+
+// The stroke as drawn, each point its own source.
+SmoothedStroke as_drawn(const std::vector<Vec2>& ring);
+
+// A dense closed stroke (no repeated points) resampled evenly by arc length and smoothed
+// by a Gaussian of sigma smoothing_scale(spacing), approximated by three box filters
+// (O(n) whatever the sigma). Corners, found by stroke_corners over a window of three
+// sigmas on a first smoothing, are pinned: each run between two corners is smoothed on
+// its own, reflected about its ends, so drawn corners stay sharp. Deterministic.
+SmoothedStroke smooth_stroke(const std::vector<Vec2>& ring, double spacing);
+
+}  // namespace orchid

@@ -1,0 +1,95 @@
+// Hand-drawn strokes get the fold analysis of the shapes they trace (issue 12, sculpture
+// paper section 6.3: the outline's points "evenly spaced and relatively smooth"): noise
+// of up to 2% of the shape's size, at any sampling density, changes neither the number
+// nor the kinds of the fold axes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "cgal/ring_is_simple.h"
+#include "cutout_shapes.h"
+#include "geometry/polyline.h"
+#include "shapes.h"
+
+namespace orchid {
+namespace {
+
+std::vector<FoldAxis::Kind> kinds(const FoldAnalysis& a) {
+  std::vector<FoldAxis::Kind> out;
+  for (const FoldAxis& x : a.axes) out.push_back(x.kind);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+double size_of(const std::vector<Vec2>& shape) {
+  Box2 box;
+  for (Vec2 p : shape) box.add(p);
+  return std::max(box.size().x, box.size().y);
+}
+
+// The clean shape's axes against those of jittery copies: 100 to 5000 points, noise
+// of 1% and 2% of its size, three seeds. `detail` 0 stands for the default spacing.
+void expect_same_axes(const char* name, const std::vector<Vec2>& clean, double detail) {
+  const auto spacing = [&](const std::vector<Vec2>& s) { return detail > 0 ? detail : default_spacing(s); };
+  const FoldAnalysis reference = test::analyze(clean, spacing(clean));
+  for (std::size_t n : {100u, 500u, 2000u, 5000u})
+    for (double noise : {0.01, 0.02})
+      for (unsigned seed : {1u, 2u, 3u}) {
+        const auto stroke = test::jittery(clean, n, noise * size_of(clean), seed);
+        const FoldAnalysis a = test::analyze(stroke, spacing(stroke));
+        EXPECT_EQ(kinds(a), kinds(reference))
+            << name << ": " << n << " points, noise " << noise << ", seed " << seed << ": " << a.axes.size()
+            << " axes, " << a.areas.size() << " areas on " << a.mesh.vertices.size() << " points";
+      }
+}
+
+TEST(JitteryStrokes, ACircleKeepsItsOneDefaultAxis) {
+  const auto clean = test::circle(400, 10);
+  ASSERT_EQ(kinds(test::analyze(clean, default_spacing(clean))), std::vector<FoldAxis::Kind>{FoldAxis::Kind::Default});
+  expect_same_axes("circle", clean, 0);
+}
+
+TEST(JitteryStrokes, TheMittenKeepsItsThumbsAxis) {
+  ASSERT_EQ(test::analyze(test::mitten(), 0.8).axes.size(), 1u);
+  expect_same_axes("mitten", test::mitten(), 0.8);
+}
+
+TEST(JitteryStrokes, AStarKeepsItsPoints) { expect_same_axes("star", test::star(), 1.0); }
+
+TEST(JitteryStrokes, ASquareKeepsItsCorners) { expect_same_axes("square", test::rectangle(20, 20), 0); }
+
+TEST(JitteryStrokes, ATabletsCircleGetsAsManyOutlinePointsAsTheCleanOne) {
+  // The issue's figures: 734 outline points, 94 axes and 188 areas before smoothing.
+  const auto clean = test::circle(2000, 10);
+  const auto stroke = test::jittery(clean, 2000, 0.15, 7);
+  ASSERT_FALSE(ring_is_simple(stroke));  // the jitter crosses itself: it used to be refused
+  const auto ring = test::prepared(stroke, default_spacing(stroke));
+  const auto clean_ring = test::prepared(clean, default_spacing(clean));
+  EXPECT_NEAR(double(ring.size()), double(clean_ring.size()), 0.05 * double(clean_ring.size()));
+  const FoldAnalysis a = analyze_folds(ring, {0, 0});
+  EXPECT_EQ(kinds(a), std::vector<FoldAxis::Kind>{FoldAxis::Kind::Default});
+  std::printf("jittery circle: %zu outline points (clean %zu), %zu axes, %zu areas\n", ring.size(), clean_ring.size(),
+              a.axes.size(), a.areas.size());
+}
+
+TEST(JitteryStrokes, AJitteryFigureEightIsStillRefusedWhereItCrosses) {
+  // Two loops of radius 10 meeting at the origin, drawn with 2000 points and jitter.
+  std::vector<Vec2> eight;
+  for (int i = 0; i < 400; ++i) {
+    const double t = 2 * M_PI * i / 400.0;
+    eight.push_back({10 * std::sin(t), 5 * std::sin(2 * t)});
+  }
+  const auto stroke = test::jittery(eight, 2000, 0.15, 4);
+  auto r = prepare_outline(stroke, default_spacing(stroke));
+  ASSERT_TRUE(std::holds_alternative<OutlineProblem>(r));
+  const OutlineProblem& p = std::get<OutlineProblem>(r);
+  EXPECT_EQ(p.kind, OutlineProblem::Kind::SelfCrossing);
+  EXPECT_LT(length(p.where), 0.5) << p.message;
+  // The edges it names are the input's, near the middle of the stroke and at its ends.
+  EXPECT_TRUE(p.point < 100 || p.point > 1900 || (p.point > 900 && p.point < 1100)) << p.message;
+  EXPECT_NE(p.message.find("crosses itself at"), std::string::npos) << p.message;
+}
+
+}  // namespace
+}  // namespace orchid
