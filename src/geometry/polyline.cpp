@@ -121,6 +121,13 @@ std::vector<Vec2> resample_ring(const std::vector<Vec2>& ring, double spacing,
     const Vec2 out = ring[(i + 1) % n] - ring[i];
     if (dot(in, out) < cos_corner * length(in) * length(out)) corners.push_back(i);
   }
+  return resample_ring_between(ring, spacing, std::move(corners));
+}
+
+std::vector<Vec2> resample_ring_between(const std::vector<Vec2>& ring, double spacing,
+                                        std::vector<std::size_t> corners) {
+  const std::size_t n = ring.size();
+  if (n < 3 || !(spacing > 0)) return ring;
   if (corners.empty()) corners.push_back(0);
 
   std::vector<Vec2> out;

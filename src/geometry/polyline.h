@@ -36,6 +36,10 @@ std::vector<std::size_t> douglas_peucker_ring(const std::vector<Vec2>& ring, dou
 std::vector<Vec2> resample_ring(const std::vector<Vec2>& ring, double spacing,
                                 double corner_degrees = 30.0);
 
+// resample_ring with the corners given (increasing indices into `ring`), not found.
+std::vector<Vec2> resample_ring_between(const std::vector<Vec2>& ring, double spacing,
+                                        std::vector<std::size_t> corners);
+
 // The point at fraction s (0 to 1) of an open polyline's length.
 Vec2 point_at_fraction(const std::vector<Vec2>& line, double s);
 

@@ -54,6 +54,18 @@ double spacing_of(const std::vector<Vec2>& ring) {
   return by_area > 0 ? std::min(by_perimeter, by_area) : by_perimeter;
 }
 
+// Douglas-Peucker at a tolerance that removes jitter finer than the spacing but never
+// more than a small fraction of the shape's size, so a coarse spacing does not shave off
+// area. Simplification can also pull a narrow neck shut; halve the tolerance until it does not.
+std::vector<Vec2> simplify(const std::vector<Vec2>& ring, double spacing, double area) {
+  std::vector<Vec2> simplified;
+  for (double tolerance = std::min(spacing / 10, std::sqrt(std::fabs(area)) / 200);; tolerance /= 2) {
+    simplified = pick(ring, douglas_peucker_ring(ring, tolerance));
+    if (tolerance < spacing * 1e-6) simplified = ring;
+    if (simplified.size() >= 3 && ring_is_simple(simplified)) return simplified;
+  }
+}
+
 }  // namespace
 
 double drawn_perimeter(const std::vector<Vec2>& input) {
@@ -104,23 +116,21 @@ std::variant<PreparedOutline, OutlineProblem> prepare_outline(const std::vector<
 
   PreparedOutline out;
   out.spacing = spacing;
+  std::vector<std::size_t> corners = std::move(stroke.corners);
   if (area < 0) {
     std::reverse(ring.begin(), ring.end());
+    for (std::size_t& c : corners) c = ring.size() - 1 - c;
+    std::reverse(corners.begin(), corners.end());
     out.reversed = true;
   }
-  // The tolerance removes jitter finer than the spacing but never more than a small
-  // fraction of the shape's size, so a coarse spacing does not shave off area.
-  // Simplification can also pull a narrow neck shut; halve the tolerance until it does not.
-  std::vector<Vec2> simplified;
-  for (double tolerance = std::min(spacing / 10, std::sqrt(std::fabs(area)) / 200);; tolerance /= 2) {
-    simplified = pick(ring, douglas_peucker_ring(ring, tolerance));
-    if (tolerance < spacing * 1e-6) simplified = ring;
-    if (simplified.size() >= 3 && ring_is_simple(simplified)) break;
-  }
+  // A smoothed stroke is smooth at the spacing's scale already and its corners are known
+  // (a jitter the smoothing left would pass the per-vertex corner test): it is resampled
+  // between them as it is. A stroke drawn with few points is simplified first.
+  const std::vector<Vec2> simplified = stroke.smoothed ? ring : simplify(ring, spacing, area);
   // Resampling cuts the gentle turns between corners by a chord; in a neck narrower
   // than that it could close the neck, so refine until the ring stays simple.
   for (double step = spacing; step > spacing / 64; step /= 2) {
-    out.ring = resample_ring(simplified, step);
+    out.ring = stroke.smoothed ? resample_ring_between(simplified, step, corners) : resample_ring(simplified, step);
     if (out.ring.size() >= 3 && signed_area(out.ring) > 0 && ring_is_simple(out.ring)) return out;
   }
   out.ring = simplified;

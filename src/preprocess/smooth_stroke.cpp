@@ -100,6 +100,20 @@ double median_edge(const std::vector<Vec2>& ring) {
   return *mid;
 }
 
+// Where the corner at pre[i] (a smoothed ring, whose corners are rounded) was drawn: the
+// meeting of the lines through its two sides, from `window` to half of it before and
+// after; pre[i] itself when the sides are near parallel or meet far off.
+Vec2 corner_apex(const std::vector<Vec2>& pre, std::size_t i, std::size_t window, double reach) {
+  const std::size_t n = pre.size(), half = std::max<std::size_t>(1, window / 2);
+  const Vec2 a1 = pre[(i + n - window) % n], a2 = pre[(i + n - half) % n];
+  const Vec2 b1 = pre[(i + half) % n], b2 = pre[(i + window) % n];
+  const Vec2 da = a2 - a1, db = b2 - b1;
+  const double denom = cross(da, db);
+  if (!(std::fabs(denom) > 1e-3 * length(da) * length(db))) return pre[i];
+  const Vec2 apex = a1 + da * (cross(b1 - a1, db) / denom);
+  return distance(apex, pre[i]) < reach ? apex : pre[i];
+}
+
 // One smoothing of the stroke by a Gaussian of `sigma` along its own (jittery) arc length.
 SmoothedStroke smooth_at(const std::vector<Vec2>& ring, double sigma) {
   // Sample at a quarter sigma, or as densely as the stroke was drawn, so that no
@@ -110,11 +124,12 @@ SmoothedStroke smooth_at(const std::vector<Vec2>& ring, double sigma) {
   const double h = perimeter(even.points) / static_cast<double>(n);
   const std::size_t r = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(sigma / h)));
   const std::size_t window = static_cast<std::size_t>(std::lround(3 * sigma / h));
-  const std::vector<std::size_t> corners = stroke_corners(smooth_loop(even.points, r), window);
+  const std::vector<Vec2> pre = smooth_loop(even.points, r);
+  const std::vector<std::size_t> corners = stroke_corners(pre, window);
   SmoothedStroke out;
   out.smoothed = true;
   if (corners.empty()) {
-    out.ring = smooth_loop(even.points, r);
+    out.ring = pre;
     out.source = std::move(even.source);
     return out;
   }
@@ -123,7 +138,10 @@ SmoothedStroke smooth_at(const std::vector<Vec2>& ring, double sigma) {
     const std::size_t end = c + 1 < corners.size() ? corners[c + 1] : corners[0] + n;
     std::vector<Vec2> run;
     for (std::size_t i = begin; i <= end; ++i) run.push_back(even.points[i % n]);
+    run.front() = corner_apex(pre, begin, window, sigma * 3);  // the jittery point drawn there is no better
+    run.back() = corner_apex(pre, end % n, window, sigma * 3);
     const std::vector<Vec2> smoothed = smooth_run(run, r);
+    out.corners.push_back(out.ring.size());
     for (std::size_t i = begin; i < end; ++i) {  // the run's last point is the next run's first
       out.ring.push_back(smoothed[i - begin]);
       out.source.push_back(even.source[i % n]);
@@ -134,10 +152,18 @@ SmoothedStroke smooth_at(const std::vector<Vec2>& ring, double sigma) {
 
 }  // namespace
 
-double smoothing_scale(double spacing) { return spacing / 2; }
+double smoothing_scale(double spacing) { return 0.75 * spacing; }
 
 bool is_dense_stroke(const std::vector<Vec2>& ring, double spacing) {
-  return ring.size() >= 3 && median_edge(ring) < smoothing_scale(spacing);
+  const std::size_t n = ring.size(), k = 4;
+  if (n < 3) return false;
+  const double edge = spacing / 2;
+  if (median_edge(ring) < edge) return true;
+  // Jitter lengthens every edge; over every 4th point it lengthens the stroke far less.
+  if (n < 8 * k) return false;
+  double coarse = 0;
+  for (std::size_t i = 0; i < n; i += k) coarse += distance(ring[i], ring[std::min(i + k, n) % n]);
+  return coarse / static_cast<double>(n) < edge;
 }
 
 SmoothedStroke as_drawn(const std::vector<Vec2>& ring) {
@@ -154,7 +180,7 @@ SmoothedStroke smooth_stroke(const std::vector<Vec2>& ring, double spacing) {
   // would cover only a few of its points: measure the stretch on the smoothed stroke
   // and smooth again with sigma stretched to match, until it no longer grows much.
   const double sigma = smoothing_scale(spacing);
-  const double widest = drawn / 16;  // a Gaussian wider than this would shrink the shape itself
+  const double widest = drawn / 64;  // a Gaussian wider than this would shrink the shape itself
   double stretch = 1;
   SmoothedStroke out = smooth_at(ring, std::min(sigma, widest));
   for (int pass = 0; pass < 4; ++pass) {

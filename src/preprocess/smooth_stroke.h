@@ -20,12 +20,15 @@ namespace orchid {
 // The Gaussian's sigma for an outline resampled `spacing` apart: half the spacing.
 double smoothing_scale(double spacing);
 
-// True when the stroke's median edge is shorter than smoothing_scale(spacing).
+// True when the stroke's median edge is shorter than smoothing_scale(spacing), or (for a
+// stroke of 32 points or more, whose every edge jitter may lengthen) its length over
+// every 4th point, per point, is.
 bool is_dense_stroke(const std::vector<Vec2>& ring, double spacing);
 
 struct SmoothedStroke {
   std::vector<Vec2> ring;           // the input itself when it was not dense
   std::vector<std::size_t> source;  // for each point, the input edge (from point i to i + 1) it came from
+  std::vector<std::size_t> corners;  // smoothed: the pinned corners, increasing indices into `ring`
   bool smoothed = false;
 };
 

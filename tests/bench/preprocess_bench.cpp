@@ -17,6 +17,14 @@ void BM_PrepareOutline(benchmark::State& state) {
 }
 BENCHMARK(BM_PrepareOutline)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oNLogN);
 
+// A hand-drawn stroke at its default spacing, smoothing (preprocess/smooth_stroke.h) included.
+void BM_PrepareJitteryCircle(benchmark::State& state) {
+  const auto ring = bench::jittery_circle(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(prepare_outline(ring, default_spacing(ring)));
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_PrepareJitteryCircle)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond);
+
 void BM_DouglasPeucker(benchmark::State& state) {
   const auto ring = bench::wavy_outline(static_cast<std::size_t>(state.range(0)));
   const double tolerance = bench::spacing_for(ring) / 10;
