@@ -6,8 +6,8 @@
 // make the stroke cross itself.
 //
 // Only a dense stroke is smoothed: one whose typical point is nearer its neighbour than
-// the smoothing scale. A stroke drawn with few points (each a point the user placed)
-// is taken exactly as drawn.
+// half the spacing. A stroke drawn with few points (each a point the user placed, as in
+// every sample) is taken exactly as drawn.
 #pragma once
 
 #include <cstddef>
@@ -17,12 +17,13 @@
 
 namespace orchid {
 
-// The Gaussian's sigma for an outline resampled `spacing` apart: half the spacing.
+// The Gaussian's sigma for an outline resampled `spacing` apart: 3/4 of the spacing
+// (half a spacing left 1% of a mitten's size in noise as bumps section 6.2 did not prune).
 double smoothing_scale(double spacing);
 
-// True when the stroke's median edge is shorter than smoothing_scale(spacing), or (for a
-// stroke of 32 points or more, whose every edge jitter may lengthen) its length over
-// every 4th point, per point, is.
+// True when the stroke's median edge is shorter than half the spacing, or (for a stroke
+// of 32 points or more, whose every edge jitter may lengthen) its length over every 4th
+// point, per point, is.
 bool is_dense_stroke(const std::vector<Vec2>& ring, double spacing);
 
 struct SmoothedStroke {
@@ -37,9 +38,12 @@ SmoothedStroke as_drawn(const std::vector<Vec2>& ring);
 
 // A dense closed stroke (no repeated points) resampled evenly by arc length and smoothed
 // by a Gaussian of sigma smoothing_scale(spacing), approximated by three box filters
-// (O(n) whatever the sigma). Corners, found by stroke_corners over a window of three
-// sigmas on a first smoothing, are pinned: each run between two corners is smoothed on
-// its own, reflected about its ends, so drawn corners stay sharp. Deterministic.
+// (O(n) whatever the sigma). Jitter lengthens the stroke, so sigma is measured along the
+// smoothed stroke: the stroke is smoothed again with sigma stretched by the ratio of its
+// length to the smoothed one's (at most 5 passes, sigma at most a 64th of its length).
+// Corners, found by stroke_corners over a window of three sigmas on a first smoothing,
+// are pinned where their two sides meet: each run between two corners is smoothed on its
+// own, reflected about its ends, so drawn corners stay sharp. O(n), deterministic.
 SmoothedStroke smooth_stroke(const std::vector<Vec2>& ring, double spacing);
 
 }  // namespace orchid
