@@ -56,14 +56,28 @@ double spacing_of(const std::vector<Vec2>& ring) {
 
 // Douglas-Peucker at a tolerance that removes jitter finer than the spacing but never
 // more than a small fraction of the shape's size, so a coarse spacing does not shave off
-// area. Simplification can also pull a narrow neck shut; halve the tolerance until it does not.
-std::vector<Vec2> simplify(const std::vector<Vec2>& ring, double spacing, double area) {
-  std::vector<Vec2> simplified;
+// area. Simplification can also pull a narrow neck shut; halve the tolerance until it
+// does not. The indices of the points kept.
+std::vector<std::size_t> simplify(const std::vector<Vec2>& ring, double spacing, double area) {
   for (double tolerance = std::min(spacing / 10, std::sqrt(std::fabs(area)) / 200);; tolerance /= 2) {
-    simplified = pick(ring, douglas_peucker_ring(ring, tolerance));
-    if (tolerance < spacing * 1e-6) simplified = ring;
-    if (simplified.size() >= 3 && ring_is_simple(simplified)) return simplified;
+    std::vector<std::size_t> kept = douglas_peucker_ring(ring, tolerance);
+    if (tolerance < spacing * 1e-6) {
+      kept.resize(ring.size());
+      for (std::size_t i = 0; i < ring.size(); ++i) kept[i] = i;
+    }
+    if (kept.size() >= 3 && ring_is_simple(pick(ring, kept))) return kept;
   }
+}
+
+// Where the corners (increasing indices into a ring) are among the points `kept` of it;
+// a corner Douglas-Peucker dropped (a turn within its tolerance) is none.
+std::vector<std::size_t> kept_corners(const std::vector<std::size_t>& corners, const std::vector<std::size_t>& kept) {
+  std::vector<std::size_t> out;
+  for (std::size_t c : corners) {
+    auto at = std::lower_bound(kept.begin(), kept.end(), c);
+    if (at != kept.end() && *at == c) out.push_back(static_cast<std::size_t>(at - kept.begin()));
+  }
+  return out;
 }
 
 }  // namespace
@@ -123,10 +137,11 @@ std::variant<PreparedOutline, OutlineProblem> prepare_outline(const std::vector<
     std::reverse(corners.begin(), corners.end());
     out.reversed = true;
   }
-  // A smoothed stroke is smooth at the spacing's scale already and its corners are known
-  // (a jitter the smoothing left would pass the per-vertex corner test): it is resampled
-  // between them as it is. A stroke drawn with few points is simplified first.
-  const std::vector<Vec2> simplified = stroke.smoothed ? ring : simplify(ring, spacing, area);
+  const std::vector<std::size_t> kept = simplify(ring, spacing, area);
+  const std::vector<Vec2> simplified = pick(ring, kept);
+  // A smoothed stroke's corners are known (a jitter the smoothing left could pass the
+  // per-vertex corner test): it is resampled between them.
+  corners = kept_corners(corners, kept);
   // Resampling cuts the gentle turns between corners by a chord; in a neck narrower
   // than that it could close the neck, so refine until the ring stays simple.
   for (double step = spacing; step > spacing / 64; step /= 2) {
