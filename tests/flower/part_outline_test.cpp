@@ -3,7 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+
+#include "cgal/ring_is_simple.h"
 #include "documents.h"
+#include "shapes.h"
 
 namespace orchid {
 namespace {
@@ -38,6 +43,24 @@ TEST(PartOutline, PreparesACounterClockwiseRingAtTheDetailsSpacing) {
   EXPECT_DOUBLE_EQ(outline->spacing, 1);
   EXPECT_EQ(outline->ring.size(), 40u);
   EXPECT_TRUE(problems.empty());
+}
+
+TEST(PartOutline, TakesATabletsJitteryCircleWithoutDetailAsTheCircle) {
+  // The issue's tablet stroke, doubling back on itself here and there: refused before.
+  auto stroke = test::jittery(test::circle(2000, 10), 2000, 0.15, 5);
+  for (std::size_t i = 50; i < 2000; i += 250) std::swap(stroke[i], stroke[i + 1]);
+  ASSERT_FALSE(ring_is_simple(stroke));
+  std::string points;
+  for (Vec2 p : stroke) points += (points.empty() ? "[" : ", [") + std::to_string(p.x) + ", " + std::to_string(p.y) + "]";
+  Problems problems;
+  auto doc = test::read(R"({"format": "orchid/1", "components": [{"id": "o", "kind": "cutout", "outline": [)" + points + "]}]}",
+                        problems);
+  ASSERT_TRUE(doc);
+  auto outline = part_outline(*doc, doc->components[0], {}, problems);
+  ASSERT_TRUE(outline) << (problems.empty() ? "" : problems.list()[0].message);
+  // The default spacing is the clean circle's perimeter / 96, not the jittery stroke's (about three times longer).
+  EXPECT_NEAR(outline->spacing, 2 * M_PI * 10 / 96, 0.02);
+  EXPECT_NEAR(double(outline->ring.size()), 96, 4);
 }
 
 }  // namespace
