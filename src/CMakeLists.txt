@@ -61,7 +61,7 @@ orchid_stage(document SOURCES
 target_include_directories(orchid_document PRIVATE ${ORCHID_GENERATED}/schema)  # schema_text.inc
 target_link_libraries(orchid_document PRIVATE nlohmann_json::nlohmann_json)  # json_tree.cpp only
 
-orchid_stage(preprocess SOURCES preprocess/outline.cpp preprocess/smooth_stroke.cpp preprocess/stroke_corners.cpp DEPENDS geometry cgal)
+orchid_stage(preprocess SOURCES preprocess/outline.cpp preprocess/smooth_stroke.cpp preprocess/stroke_corners.cpp preprocess/stroke_roughness.cpp DEPENDS geometry cgal)
 
 orchid_stage(cutout SOURCES
   cutout/lattice.cpp

@@ -38,6 +38,8 @@ add_executable(orchid_tests
   preprocess/outline_test.cpp
   preprocess/smooth_stroke_test.cpp
   preprocess/stroke_corners_test.cpp
+  preprocess/stroke_roughness_test.cpp
+
   cutout/jittery_strokes_test.cpp
   cutout/lattice_test.cpp
   cutout/cutout_surface_test.cpp

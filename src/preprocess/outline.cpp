@@ -80,17 +80,36 @@ std::vector<std::size_t> kept_corners(const std::vector<std::size_t>& corners, c
   return out;
 }
 
+struct DrawnMeasures {
+  double perimeter = 0, spacing = 0;
+};
+
+// The stroke smoothed as drawn_perimeter and default_spacing say, measured. A part asks
+// for both several times over (its spacing, its limits, its preparation): the last
+// stroke's measures are kept, per thread, and compared point by point (O(n), far less
+// than a smoothing).
+DrawnMeasures drawn_measures(const std::vector<Vec2>& input) {
+  thread_local std::vector<Vec2> last_input;
+  thread_local DrawnMeasures last;
+  thread_local bool known = false;
+  if (known && input == last_input) return last;
+  const double raw = spacing_of(input);
+  DrawnMeasures m{perimeter(input), raw};
+  if (raw > 0) {
+    const std::vector<Vec2> smoothed = smooth_stroke(input, raw).ring;
+    m = {perimeter(smoothed), spacing_of(smoothed)};
+  }
+  last_input = input;
+  last = m;
+  known = true;
+  return m;
+}
+
 }  // namespace
 
-double drawn_perimeter(const std::vector<Vec2>& input) {
-  const double raw = spacing_of(input);
-  return raw > 0 ? perimeter(smooth_stroke(input, raw).ring) : perimeter(input);
-}
+double drawn_perimeter(const std::vector<Vec2>& input) { return drawn_measures(input).perimeter; }
 
-double default_spacing(const std::vector<Vec2>& input) {
-  const double raw = spacing_of(input);
-  return raw > 0 ? spacing_of(smooth_stroke(input, raw).ring) : raw;
-}
+double default_spacing(const std::vector<Vec2>& input) { return drawn_measures(input).spacing; }
 
 double effective_spacing(const std::vector<Vec2>& input, double requested) {
   return std::min(requested, drawn_perimeter(input) / 32.0);

@@ -7,6 +7,7 @@
 
 #include "geometry/polyline.h"
 #include "preprocess/stroke_corners.h"
+#include "preprocess/stroke_roughness.h"
 
 namespace orchid {
 namespace {
@@ -150,6 +151,25 @@ SmoothedStroke smooth_at(const std::vector<Vec2>& ring, double sigma) {
   return out;
 }
 
+// The stroke smoothed at `sigma` along its meant length. Jitter lengthens the stroke
+// several times over, and a sigma along its own length would cover only a few of its
+// points: measure the stretch on the smoothed stroke and smooth again with sigma
+// stretched to match, until it no longer grows much.
+SmoothedStroke smooth_stretched(const std::vector<Vec2>& ring, double sigma) {
+  const double drawn = perimeter(ring);
+  const double widest = drawn / 64;  // a Gaussian wider than this would shrink the shape itself
+  double stretch = 1;
+  SmoothedStroke out = smooth_at(ring, std::min(sigma, widest));
+  for (int pass = 0; pass < 4; ++pass) {
+    const double next = drawn / perimeter(out.ring);
+    if (!(next > 1.05 * stretch) || sigma * stretch >= widest) break;
+    stretch = next;
+    out = smooth_at(ring, std::min(sigma * stretch, widest));
+  }
+  return out;
+}
+
+
 }  // namespace
 
 double smoothing_scale(double spacing) { return 0.75 * spacing; }
@@ -173,23 +193,22 @@ SmoothedStroke as_drawn(const std::vector<Vec2>& ring) {
   return out;
 }
 
+double noise_scale(double amplitude, double step, double spacing) {
+  // The residual jitter's curvature, amplitude * sqrt(step / sigma) / sigma^2 (a
+  // Gaussian averages sigma / step points), at most 0.12 / spacing.
+  return std::pow(amplitude * std::sqrt(step) * spacing / 0.12, 0.4);
+}
+
 SmoothedStroke smooth_stroke(const std::vector<Vec2>& ring, double spacing) {
-  const double drawn = perimeter(ring);
-  if (!is_dense_stroke(ring, spacing) || !(drawn > 0)) return as_drawn(ring);
-  // Jitter lengthens the stroke several times over, and a sigma along its own length
-  // would cover only a few of its points: measure the stretch on the smoothed stroke
-  // and smooth again with sigma stretched to match, until it no longer grows much.
+  if (ring.size() < 3 || !(perimeter(ring) > 0)) return as_drawn(ring);
   const double sigma = smoothing_scale(spacing);
-  const double widest = drawn / 64;  // a Gaussian wider than this would shrink the shape itself
-  double stretch = 1;
-  SmoothedStroke out = smooth_at(ring, std::min(sigma, widest));
-  for (int pass = 0; pass < 4; ++pass) {
-    const double next = drawn / perimeter(out.ring);
-    if (!(next > 1.05 * stretch) || sigma * stretch >= widest) break;
-    stretch = next;
-    out = smooth_at(ring, std::min(sigma * stretch, widest));
-  }
-  return out;
+  SmoothedStroke out = smooth_stretched(ring, sigma);
+  if (!is_dense_stroke(ring, spacing) && roughness(ring, out.ring) < kRoughStroke) return as_drawn(ring);
+  // Jitter of a larger amplitude, or drawn with fewer points, needs a wider Gaussian.
+  const double step = perimeter(out.ring) / static_cast<double>(ring.size());
+  const auto k = static_cast<std::size_t>(spacing / (2 * step));  // a chord of a spacing
+  const double wanted = noise_scale(jitter_amplitude(ring, k), step, spacing);
+  return wanted > sigma ? smooth_stretched(ring, wanted) : out;
 }
 
 }  // namespace orchid

@@ -10,6 +10,7 @@
 #include "cgal/ring_is_simple.h"
 #include "cutout_shapes.h"
 #include "geometry/polyline.h"
+#include "preprocess/smooth_stroke.h"
 #include "shapes.h"
 
 namespace orchid {
@@ -28,14 +29,15 @@ double size_of(const std::vector<Vec2>& shape) {
   return std::max(box.size().x, box.size().y);
 }
 
-// The clean shape's axes against those of jittery copies: `counts` points, noise of up
-// to `most` of its size (0 to 2%), three seeds. `detail` 0 stands for the default spacing.
+// The clean shape's axes against those of jittery copies: `counts` points (a hundred,
+// about one a spacing, to a tablet's thousands), noise of up to `most` of its size (0
+// to 2%), three seeds. `detail` 0 stands for the default spacing.
 void expect_same_axes(const char* name, const std::vector<Vec2>& clean, double detail,
-                      std::vector<std::size_t> counts = {500, 2000, 5000}, double most = 0.02) {
+                      std::vector<std::size_t> counts = {100, 200, 500, 2000, 5000}, double most = 0.02) {
   const auto spacing = [&](const std::vector<Vec2>& s) { return detail > 0 ? detail : default_spacing(s); };
   const FoldAnalysis reference = test::analyze(clean, spacing(clean));
   for (std::size_t n : counts)
-    for (double noise : {0.0, 0.005, 0.01, 0.02})
+    for (double noise : {0.0, 0.005, 0.01, 0.015, 0.02})
       if (noise <= most)
       for (unsigned seed : {1u, 2u, 3u}) {
         const auto stroke = test::jittery(clean, n, noise * size_of(clean), seed);
@@ -55,26 +57,40 @@ void expect_same_axes(const char* name, const std::vector<Vec2>& clean, double d
 TEST(JitteryStrokes, ACircleKeepsItsOneDefaultAxis) {
   const auto clean = test::circle(400, 10);
   ASSERT_EQ(kinds(test::analyze(clean, default_spacing(clean))), std::vector<FoldAxis::Kind>{FoldAxis::Kind::Default});
-  expect_same_axes("circle", clean, 0, {100, 500, 2000, 5000});
+  expect_same_axes("circle", clean, 0);
 }
 
 TEST(JitteryStrokes, TheMittenKeepsItsThumbsAxis) {
   ASSERT_EQ(test::analyze(test::mitten(), 0.8).axes.size(), 1u);
-  // At 500 points, four to a spacing, 1% of noise (0.31 mm) is smoothed over too few
-  // points: the top of the palm then escapes section 6.2's pruning as a second branch.
-  expect_same_axes("mitten", test::mitten(), 0.8, {2000, 5000});
-  expect_same_axes("mitten", test::mitten(), 0.8, {500}, 0.005);
+  // A limit, not a goal: the clean mitten's one axis rests on section 6.2's pruning
+  // eating the top of the palm round by round, and a smooth wobble of 0.05 mm (0.2% of
+  // its size) along the outline already gives 1 stroke in 20 a second junction-terminal
+  // axis there (0.1 mm: 8 in 20). Smoothing leaves more than that of 1% noise, so over
+  // 20 seeds 5 to 30% of the strokes from 1% of noise up get a second axis at 100 to
+  // 500 points (55 to 100% at 100 and 200 points before rough strokes were smoothed),
+  // and 0 to 10% at 2000 and 5000. What holds for every seed tried:
+  expect_same_axes("mitten", test::mitten(), 0.8, {100, 200}, 0.0);
+  expect_same_axes("mitten", test::mitten(), 0.8, {500, 5000}, 0.005);
+  expect_same_axes("mitten", test::mitten(), 0.8, {2000}, 0.01);
 }
 
 TEST(JitteryStrokes, AStarKeepsItsPoints) { expect_same_axes("star", test::star(), 1.0); }
 
 TEST(JitteryStrokes, ASquareKeepsItsCorners) { expect_same_axes("square", test::rectangle(20, 20), 0); }
 
-TEST(JitteryStrokes, AStrokeOfAHundredPointsIsTakenAsDrawn) {
-  // A hundred points round the mitten are a spacing apart: each may be a point the user
-  // placed, so the stroke is not smoothed and its jitter stays (a limit, not a goal).
-  const auto stroke = test::jittery(test::mitten(), 100, 0.31, 1);
-  EXPECT_GT(test::analyze(stroke, 0.8).axes.size(), 1u);
+TEST(JitteryStrokes, AJitteryStrokeOfAHundredPointsIsSmoothed) {
+  // A hundred points round a shape are about a spacing apart, as a polygon's points a
+  // user placed one by one may be; their roughness tells jitter from drawn corners.
+  const auto square = test::jittery(test::rectangle(20, 20), 100, 0.4, 1);  // 2% of its size
+  EXPECT_TRUE(smooth_stroke(square, default_spacing(square)).smoothed);
+  const auto clean = test::rectangle(20, 20);
+  EXPECT_EQ(kinds(test::analyze(square, default_spacing(square))), kinds(test::analyze(clean, default_spacing(clean))));
+  const auto star = test::jittery(test::star(), 100, 0.76, 3);  // 2% of its size
+  ASSERT_FALSE(ring_is_simple(star));  // taken as drawn, it was refused
+  EXPECT_TRUE(std::holds_alternative<PreparedOutline>(prepare_outline(star, 1.0)));
+  EXPECT_EQ(kinds(test::analyze(star, 1.0)), kinds(test::analyze(test::star(), 1.0)));
+  // The clean polygon is not rough: taken exactly as drawn.
+  EXPECT_FALSE(smooth_stroke(test::star(), 1.0).smoothed);
 }
 
 TEST(JitteryStrokes, ATabletsCircleGetsAsManyOutlinePointsAsTheCleanOne) {
