@@ -201,9 +201,13 @@ double noise_scale(double amplitude, double step, double spacing) {
 
 SmoothedStroke smooth_stroke(const std::vector<Vec2>& ring, double spacing) {
   if (ring.size() < 3 || !(perimeter(ring) > 0)) return as_drawn(ring);
+  const bool dense = is_dense_stroke(ring, spacing);
+  // A stroke of few points that reverses its turn at fewer than a tenth of them is no
+  // jitter: taken as drawn without the smoothing that roughness would need.
+  if (!dense && 10 * turn_reversals(ring) < ring.size()) return as_drawn(ring);
   const double sigma = smoothing_scale(spacing);
   SmoothedStroke out = smooth_stretched(ring, sigma);
-  if (!is_dense_stroke(ring, spacing) && roughness(ring, out.ring) < kRoughStroke) return as_drawn(ring);
+  if (!dense && roughness(ring, out.ring) < kRoughStroke) return as_drawn(ring);
   // Jitter of a larger amplitude, or drawn with fewer points, needs a wider Gaussian.
   const double step = perimeter(out.ring) / static_cast<double>(ring.size());
   const auto k = static_cast<std::size_t>(spacing / (2 * step));  // a chord of a spacing

@@ -16,6 +16,19 @@ double absolute_turning(const std::vector<Vec2>& ring) {
   return sum;
 }
 
+std::size_t turn_reversals(const std::vector<Vec2>& ring) {
+  const std::size_t n = ring.size();
+  std::size_t count = 0;
+  double before = 0;
+  for (std::size_t i = 0; i <= n && n >= 3; ++i) {
+    const Vec2 p = ring[(i + n - 1) % n], q = ring[i % n], r = ring[(i + 1) % n];
+    const double turn = cross(q - p, r - q);
+    if (i > 0 && turn * before < 0) ++count;
+    before = turn;
+  }
+  return count;
+}
+
 double roughness(const std::vector<Vec2>& drawn, const std::vector<Vec2>& smoothed) {
   const double after = absolute_turning(smoothed);
   return after > 0 ? absolute_turning(drawn) / after : 1.0;

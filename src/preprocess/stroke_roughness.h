@@ -17,6 +17,11 @@ namespace orchid {
 // radians, between the edge in and the edge out (2 pi for a convex ring). O(n).
 double absolute_turning(const std::vector<Vec2>& ring);
 
+// How many vertices turn the other way from the vertex before them. Jitter's turns
+// cancel, so they reverse at about every other vertex; a clean curve reverses only at
+// its inflections. O(n).
+std::size_t turn_reversals(const std::vector<Vec2>& ring);
+
 // How many times more the stroke as drawn turns than `smoothed` (the same stroke
 // smoothed, its corners kept): about 1 for a clean polygon or curve, several for a
 // jittery one. 1 when `smoothed` does not turn.

@@ -34,6 +34,13 @@ TEST(StrokeRoughness, TurnsOnceRoundAConvexRingAndMoreRoundAStar) {
   EXPECT_GT(absolute_turning(test::star()), 5 * M_PI);  // its inner corners turn back
 }
 
+TEST(StrokeRoughness, JitterReversesItsTurnAtEveryOtherVertexACleanCurveAtItsInflections) {
+  EXPECT_EQ(turn_reversals(test::circle(100, 10)), 0u);
+  EXPECT_EQ(turn_reversals(trefoil()), 6u);
+  EXPECT_EQ(turn_reversals(test::star()), 10u);
+  EXPECT_GT(turn_reversals(test::jittery(test::circle(400, 10), 100, 0.1, 1)), 30u);
+}
+
 TEST(StrokeRoughness, ACleanPolygonOrCurveIsNotRough) {
   // The bundled samples' shapes: a smoothing that keeps corners keeps their turning.
   EXPECT_LT(roughness_at(test::mitten(), 0.8), 1.1);
