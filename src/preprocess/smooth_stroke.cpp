@@ -169,7 +169,6 @@ SmoothedStroke smooth_stretched(const std::vector<Vec2>& ring, double sigma) {
   return out;
 }
 
-
 }  // namespace
 
 double smoothing_scale(double spacing) { return 0.75 * spacing; }

@@ -24,8 +24,8 @@ namespace orchid {
 double smoothing_scale(double spacing);
 
 // A stroke of few points is smoothed when it turns this many times more than its
-// smoothing (every bundled sample turns at most 1.25 times more; a hundred points round
-// a mitten with 0.5% of noise, 1.3 to 1.6 times).
+// smoothing (every bundled sample turns at most 1.25 times more, a hundred points round
+// a mitten with 1% of its size in noise over 3 times more).
 inline constexpr double kRoughStroke = 1.5;
 
 // The Gaussian's sigma that leaves jitter of standard deviation `amplitude`, on points
@@ -54,8 +54,7 @@ SmoothedStroke as_drawn(const std::vector<Vec2>& ring);
 // A closed stroke (no repeated points) that is dense or rough, resampled evenly by arc
 // length and smoothed by a Gaussian of sigma smoothing_scale(spacing), or noise_scale
 // if that is wider (the stroke is then smoothed twice); as_drawn otherwise. The
-// Gaussian is approximated by three box filters
-// (O(n) whatever the sigma). Jitter lengthens the stroke, so sigma is measured along the
+// Gaussian is approximated by three box filters (O(n) whatever the sigma). Jitter lengthens the stroke, so sigma is measured along the
 // smoothed stroke: the stroke is smoothed again with sigma stretched by the ratio of its
 // length to the smoothed one's (at most 5 passes, sigma at most a 64th of its length).
 // Corners, found by stroke_corners over a window of three sigmas on a first smoothing,
