@@ -90,7 +90,7 @@ orchid_stage(convert SOURCES
   convert/write_svg.cpp
   DEPENDS base geometry document)
 
-orchid_stage(preprocess SOURCES preprocess/outline.cpp DEPENDS geometry cgal)
+orchid_stage(preprocess SOURCES preprocess/outline.cpp preprocess/smooth_stroke.cpp preprocess/stroke_corners.cpp preprocess/stroke_roughness.cpp DEPENDS geometry cgal)
 
 orchid_stage(cutout SOURCES
   cutout/lattice.cpp

@@ -48,6 +48,11 @@ add_executable(orchid_tests
   document/svg_scanner_test.cpp
   document/svg_arc_test.cpp
   preprocess/outline_test.cpp
+  preprocess/smooth_stroke_test.cpp
+  preprocess/stroke_corners_test.cpp
+  preprocess/stroke_roughness_test.cpp
+
+  cutout/jittery_strokes_test.cpp
   cutout/lattice_test.cpp
   cutout/cutout_surface_test.cpp
   cutout/hinge_cut_test.cpp
