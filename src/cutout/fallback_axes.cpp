@@ -20,6 +20,12 @@ constexpr double kConvexEnough = 0.95;
 // How many of the largest, most equilateral junctions the first complication tries.
 constexpr std::size_t kJunctionsTried = 8;
 
+// Two candidates' stretches of the ring that come within this many of its points of
+// each other are one stretch. The ring is resampled at the outline's spacing, so this is
+// two spacings: the mitten's palm and thumb meet at the notch, and jitter of a spacing
+// moves the palm's chord a point off it.
+constexpr std::uint32_t kTouchingSteps = 2;
+
 // Area over convex hull area (Andrew's monotone chain).
 double convexity(const std::vector<Vec2>& ring) {
   std::vector<Vec2> p = ring;
@@ -70,6 +76,7 @@ struct Candidate {
   double score;
   std::pair<std::uint32_t, std::uint32_t> edge;
   std::uint32_t s, e;  // the smaller side's ring interval
+  std::uint32_t lobe_s = 0, lobe_e = 0;  // the widest candidate interval holding it (see lobes_of)
 };
 
 // The edges of `junctions` whose smaller side stands out beyond its semicircle, best
@@ -96,6 +103,31 @@ std::vector<Candidate> candidates_of(const FlatMesh& m, const std::vector<std::u
   return candidates;
 }
 
+// Whether ring interval [s, e] holds [cs, ce].
+bool holds(std::uint32_t s, std::uint32_t e, std::uint32_t cs, std::uint32_t ce, std::size_t n) {
+  return in_ring_interval(cs, s, e, n) && in_ring_interval(ce, s, e, n) && ring_steps(s, cs, n) <= ring_steps(s, ce, n);
+}
+
+// Each candidate's lobe: the widest candidate interval that holds its own. Chords cut
+// one lobe of the outline at different heights (the mitten's palm top, from its notch
+// up), so it folds once, about the best of them.
+void lobes_of(std::vector<Candidate>& candidates, std::size_t n) {
+  for (Candidate& c : candidates) {
+    c.lobe_s = c.s, c.lobe_e = c.e;
+    for (const Candidate& p : candidates)
+      if (holds(p.s, p.e, c.s, c.e, n) && ring_steps(p.s, p.e, n) > ring_steps(c.lobe_s, c.lobe_e, n))
+        c.lobe_s = p.s, c.lobe_e = p.e;
+  }
+}
+
+// Whether the lobes of c and k overlap, or come within kTouchingSteps of each other.
+bool lobes_touch(const Candidate& c, const Candidate& k, std::size_t n) {
+  const auto s = static_cast<std::uint32_t>((k.lobe_s + n - kTouchingSteps % n) % n);
+  const auto e = static_cast<std::uint32_t>((k.lobe_e + kTouchingSteps) % n);
+  return in_ring_interval(c.lobe_s, s, e, n) || in_ring_interval(c.lobe_e, s, e, n) ||
+         in_ring_interval(s, c.lobe_s, c.lobe_e, n);
+}
+
 }  // namespace
 
 void add_pre_pruning_junction_axes(const TeddyTriangulation& teddy, AxisList& axes) {
@@ -103,14 +135,12 @@ void add_pre_pruning_junction_axes(const TeddyTriangulation& teddy, AxisList& ax
   const std::size_t n = ring.size();
   const bool any_junction_before = std::count(teddy.classes.begin(), teddy.classes.end(), TriangleClass::Junction) > 0;
   if (!any_junction_before || !(convexity(ring) < kConvexEnough)) return;
-  // The best candidates are kept, one for each stretch of the ring.
+  // The best candidates are kept, one for each lobe of the ring.
+  std::vector<Candidate> candidates = candidates_of(teddy.mesh, ranked_junctions(teddy));
+  lobes_of(candidates, n);
   std::vector<Candidate> kept;
-  for (const Candidate& c : candidates_of(teddy.mesh, ranked_junctions(teddy))) {
-    const bool overlaps = std::any_of(kept.begin(), kept.end(), [&](const Candidate& k) {
-      return in_ring_interval(c.s, k.s, k.e, n) || in_ring_interval(c.e, k.s, k.e, n) ||
-             in_ring_interval(k.s, c.s, c.e, n);
-    });
-    if (overlaps) continue;
+  for (const Candidate& c : candidates) {
+    if (std::any_of(kept.begin(), kept.end(), [&](const Candidate& k) { return lobes_touch(c, k, n); })) continue;
     kept.push_back(c);
     axes.add(FoldAxis::Kind::JunctionTerminal, c.edge);
   }
