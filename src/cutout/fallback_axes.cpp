@@ -18,7 +18,10 @@ namespace {
 constexpr double kConvexEnough = 0.95;
 
 // How many of the largest, most equilateral junctions the first complication tries.
-constexpr std::size_t kJunctionsTried = 8;
+// Jitter splits a round lobe (the mitten's palm) into more junctions before pruning
+// than its clean outline: with 8, the thumb's own junction fell out of the list in 1
+// stroke in 20, and only a chord of its tip was left to fold about.
+constexpr std::size_t kJunctionsTried = 16;
 
 // Two candidates' stretches of the ring that come within this many of its points of
 // each other are one stretch. The ring is resampled at the outline's spacing, so this is

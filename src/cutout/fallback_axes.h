@@ -16,10 +16,13 @@ namespace orchid {
 // larger and shaped closer to an equilateral. The shortest edge of this triangle is the
 // significant fold axis." Reading, and beyond it: the shortest edge can cut off a
 // corner that pruning rightly removed (the mitten's), so among the edges of the eight
-// largest, most equilateral junctions before pruning, those added (as junction-terminal
-// axes) are the edges whose smaller side stands out farthest beyond its semicircle, the
-// best first and one for each stretch of the ring (a U gets one for each arm); none that
-// stands out means no axis here. Nothing is added when the triangulation had no junction
+// largest, most equilateral junctions before pruning (16), those added (as
+// junction-terminal axes) are the edges whose smaller side stands out farthest beyond
+// its semicircle, the best first and one for each lobe of the ring (a U gets one for each
+// arm); none that stands out means no axis here. A lobe is the widest such side holding
+// the edge's own (chords across one lobe at different heights fold it once), and lobes
+// within two of the ring's points of each other (two spacings) are one: jitter of a
+// spacing must not part the mitten's palm from the thumb at their notch. Nothing is added when the triangulation had no junction
 // before pruning, or when the outline is nearly convex (its area 95% of its convex
 // hull's or more): that has no concavity to fold about.
 void add_pre_pruning_junction_axes(const TeddyTriangulation& teddy, AxisList& axes);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <tuple>
 
 #include "cgal/ring_is_simple.h"
 #include "cutout_shapes.h"
@@ -61,17 +62,29 @@ TEST(JitteryStrokes, ACircleKeepsItsOneDefaultAxis) {
 }
 
 TEST(JitteryStrokes, TheMittenKeepsItsThumbsAxis) {
-  ASSERT_EQ(test::analyze(test::mitten(), 0.8).axes.size(), 1u);
-  // A limit, not a goal: the clean mitten's one axis rests on section 6.2's pruning
-  // eating the top of the palm round by round, and a smooth wobble of 0.05 mm (0.2% of
-  // its size) along the outline already gives 1 stroke in 20 a second junction-terminal
-  // axis there (0.1 mm: 8 in 20). Smoothing leaves more than that of 1% noise, so over
-  // 20 seeds 5 to 30% of the strokes from 1% of noise up get a second axis at 100 to
-  // 500 points (55 to 100% at 100 and 200 points before rough strokes were smoothed),
-  // and 0 to 10% at 2000 and 5000. What holds for every seed tried:
-  expect_same_axes("mitten", test::mitten(), 0.8, {100, 200}, 0.0);
-  expect_same_axes("mitten", test::mitten(), 0.8, {500, 5000}, 0.005);
-  expect_same_axes("mitten", test::mitten(), 0.8, {2000}, 0.01);
+  // Pruning eats the palm and the thumb down to one chain with no junction, so the axis
+  // is section 6.3's first complication's. It used to be fragile: a junction cutting
+  // the palm's top a point or two above the notch gave a second axis across the palm
+  // in 5 to 30% of 20 seeds from 1% of noise up (fallback_axes.h's lobes), and the
+  // thumb's junction could fall out of those tried. Over 20 seeds, no stroke of the grid
+  // below gets another axis now.
+  expect_same_axes("mitten", test::mitten(), 0.8);
+}
+
+TEST(JitteryStrokes, TheJitteryMittenFoldsAtTheThumbsBase) {
+  // Seeds that once had a second axis across the palm (100 points, 1%, seed 8; 200
+  // points, 1%, seed 1) or only the thumb's tip (2000 points, 1.5%, seed 2): the one
+  // axis is the clean mitten's, within a spacing or two at both ends.
+  const FoldAxis clean = test::analyze(test::mitten(), 0.8).axes.at(0);
+  for (auto [n, noise, seed] : {std::tuple{100, 0.01, 8u}, std::tuple{200, 0.01, 1u}, std::tuple{2000, 0.015, 2u}}) {
+    const auto stroke = test::jittery(test::mitten(), static_cast<std::size_t>(n), noise * size_of(test::mitten()), seed);
+    const FoldAnalysis a = test::analyze(stroke, 0.8);
+    ASSERT_EQ(a.axes.size(), 1u) << n << " points, noise " << noise << ", seed " << seed;
+    const FoldAxis& x = a.axes[0];
+    const double ends = std::min(std::max(distance(x.from, clean.from), distance(x.to, clean.to)),
+                                 std::max(distance(x.from, clean.to), distance(x.to, clean.from)));
+    EXPECT_LT(ends, 2.0) << n << " points, noise " << noise << ", seed " << seed;
+  }
 }
 
 TEST(JitteryStrokes, AStarKeepsItsPoints) { expect_same_axes("star", test::star(), 1.0); }
