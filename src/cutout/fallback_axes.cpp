@@ -138,15 +138,25 @@ void add_pre_pruning_junction_axes(const TeddyTriangulation& teddy, AxisList& ax
   const std::size_t n = ring.size();
   const bool any_junction_before = std::count(teddy.classes.begin(), teddy.classes.end(), TriangleClass::Junction) > 0;
   if (!any_junction_before || !(convexity(ring) < kConvexEnough)) return;
-  // The best candidates are kept, one for each lobe of the ring.
+  // One candidate is kept for each lobe of the ring, the best of it; of lobes that touch,
+  // the smaller (an appendage folds onto the body it meets at their notch: the mitten's
+  // thumb, not its palm's top, whichever of their chords jitter made the better).
   std::vector<Candidate> candidates = candidates_of(teddy.mesh, ranked_junctions(teddy));
   lobes_of(candidates, n);
+  std::vector<std::size_t> order(candidates.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto lobe_size = [&](std::size_t i) { return ring_steps(candidates[i].lobe_s, candidates[i].lobe_e, n); };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return lobe_size(x) < lobe_size(y); });
   std::vector<Candidate> kept;
-  for (const Candidate& c : candidates) {
+  std::vector<char> keep(candidates.size(), 0);
+  for (std::size_t i : order) {
+    const Candidate& c = candidates[i];
     if (std::any_of(kept.begin(), kept.end(), [&](const Candidate& k) { return lobes_touch(c, k, n); })) continue;
     kept.push_back(c);
-    axes.add(FoldAxis::Kind::JunctionTerminal, c.edge);
+    keep[i] = 1;
   }
+  for (std::size_t i = 0; i < candidates.size(); ++i)  // best first, as they stand out
+    if (keep[i]) axes.add(FoldAxis::Kind::JunctionTerminal, candidates[i].edge);
 }
 
 Vec2 farthest_point(const std::vector<Vec2>& ring, Vec2 head) {

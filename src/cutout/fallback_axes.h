@@ -21,8 +21,9 @@ namespace orchid {
 // its semicircle, the best first and one for each lobe of the ring (a U gets one for each
 // arm); none that stands out means no axis here. A lobe is the widest such side holding
 // the edge's own (chords across one lobe at different heights fold it once), and lobes
-// within two of the ring's points of each other (two spacings) are one: jitter of a
-// spacing must not part the mitten's palm from the thumb at their notch. Nothing is added when the triangulation had no junction
+// within two of the ring's points of each other (two spacings) touch: of touching lobes
+// only the smaller folds, an appendage onto the body it meets at their notch (the
+// mitten's thumb, not its palm's top, whichever chord jitter made stand out more). Nothing is added when the triangulation had no junction
 // before pruning, or when the outline is nearly convex (its area 95% of its convex
 // hull's or more): that has no concavity to fold about.
 void add_pre_pruning_junction_axes(const TeddyTriangulation& teddy, AxisList& axes);

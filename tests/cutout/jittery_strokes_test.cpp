@@ -67,16 +67,19 @@ TEST(JitteryStrokes, TheMittenKeepsItsThumbsAxis) {
   // the palm's top a point or two above the notch gave a second axis across the palm
   // in 5 to 30% of 20 seeds from 1% of noise up (fallback_axes.h's lobes), and the
   // thumb's junction could fall out of those tried. Over 20 seeds, no stroke of the grid
-  // below gets another axis now.
+  // below gets another axis now; in 1 to 6 of 20 at 100 to 500 points the thumb's axis
+  // ends 2 to 12 mm from the clean one's, on a chord nearer the thumb's tip.
   expect_same_axes("mitten", test::mitten(), 0.8);
 }
 
 TEST(JitteryStrokes, TheJitteryMittenFoldsAtTheThumbsBase) {
   // Seeds that once had a second axis across the palm (100 points, 1%, seed 8; 200
-  // points, 1%, seed 1) or only the thumb's tip (2000 points, 1.5%, seed 2): the one
-  // axis is the clean mitten's, within a spacing or two at both ends.
+  // points, 1%, seed 1), the palm's and the thumb tip's (2000 points, 1.5%, seed 2) or
+  // only the palm's, its chord standing out more than the thumb's (100 points, 0.5%,
+  // seed 10): the one axis is the clean mitten's, within a spacing or two at both ends.
   const FoldAxis clean = test::analyze(test::mitten(), 0.8).axes.at(0);
-  for (auto [n, noise, seed] : {std::tuple{100, 0.01, 8u}, std::tuple{200, 0.01, 1u}, std::tuple{2000, 0.015, 2u}}) {
+  for (auto [n, noise, seed] : {std::tuple{100, 0.01, 8u}, std::tuple{200, 0.01, 1u}, std::tuple{2000, 0.015, 2u},
+                                std::tuple{100, 0.005, 10u}}) {
     const auto stroke = test::jittery(test::mitten(), static_cast<std::size_t>(n), noise * size_of(test::mitten()), seed);
     const FoldAnalysis a = test::analyze(stroke, 0.8);
     ASSERT_EQ(a.axes.size(), 1u) << n << " points, noise " << noise << ", seed " << seed;
