@@ -28,6 +28,7 @@ add_executable(orchid_tests
   document/component_test.cpp
   document/document_name_test.cpp
   document/json_tree_test.cpp
+  document/json_in_svg_test.cpp
   document/load_source_test.cpp
   document/input_budget_test.cpp
   document/color_test.cpp

@@ -71,8 +71,9 @@ class TreeBuilder {
  public:
   using json = nlohmann::json;
 
-  TreeBuilder(const SourceFile& source, Problems& problems, JsonLimits limits, const std::size_t* consumed)
-      : source_(source), problems_(problems), limits_(limits), consumed_(consumed) {}
+  TreeBuilder(const SourceFile& placed_in, std::string_view text, std::size_t base, Problems& problems,
+              JsonLimits limits, const std::size_t* consumed)
+      : source_(placed_in), text_(text), base_(base), problems_(problems), limits_(limits), consumed_(consumed) {}
 
   std::optional<JsonValue> result() { return done_ ? std::optional<JsonValue>(std::move(root_)) : std::nullopt; }
 
@@ -126,7 +127,7 @@ class TreeBuilder {
       what = what.substr(bracket + 2);
     if (auto colon = what.find(": "); what.rfind("parse error", 0) == 0 && colon != std::string::npos)
       what = what.substr(colon + 2);
-    fail(position > 0 ? position - 1 : 0, "invalid JSON: " + what);
+    fail(base_ + (position > 0 ? position - 1 : 0), "invalid JSON: " + what);
     return false;
   }
 
@@ -142,14 +143,13 @@ class TreeBuilder {
     std::unique_ptr<std::unordered_set<std::string>> keys;
   };
 
-  // Byte offset where the token that raised the current event starts.
+  // Byte offset (in the file placed in) where the token that raised the current event starts.
   std::size_t start() const {
-    const std::string& text = source_.text();
     std::size_t i = last_;
-    while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\n' || text[i] == '\r' ||
-                               text[i] == ',' || text[i] == ':'))
+    while (i < text_.size() && (text_[i] == ' ' || text_[i] == '\t' || text_[i] == '\n' || text_[i] == '\r' ||
+                                text_[i] == ',' || text_[i] == ':'))
       ++i;
-    return i;
+    return base_ + i;
   }
   void mark() { last_ = *consumed_; }
 
@@ -232,6 +232,8 @@ class TreeBuilder {
   }
 
   const SourceFile& source_;
+  std::string_view text_;  // the bytes parsed, from offset base_ of source_ on
+  std::size_t base_;
   Problems& problems_;
   JsonLimits limits_;
   const std::size_t* consumed_;
@@ -247,14 +249,18 @@ class TreeBuilder {
 }  // namespace
 
 std::optional<JsonValue> parse_json(const SourceFile& source, Problems& problems, JsonLimits limits) {
-  const std::string& text = source.text();
+  return parse_json(source, source.text(), 0, problems, limits);
+}
+
+std::optional<JsonValue> parse_json(const SourceFile& placed_in, std::string_view text, std::size_t base,
+                                    Problems& problems, JsonLimits limits) {
   std::size_t consumed = 0;
-  TreeBuilder builder(source, problems, limits, &consumed);
+  TreeBuilder builder(placed_in, text, base, problems, limits, &consumed);
   CountingIterator first(text.data(), &consumed), last(text.data() + text.size(), &consumed);
   const std::size_t before = problems.size();
   const bool ok = nlohmann::json::sax_parse(first, last, &builder);
   if (!ok) {
-    if (problems.size() == before) problems.at(source, consumed, "", "invalid JSON");
+    if (problems.size() == before) problems.at(placed_in, base + consumed, "", "invalid JSON");
     return std::nullopt;
   }
   return builder.result();

@@ -48,4 +48,10 @@ struct JsonLimits {
 // large for a double are kept as infinities, for the reader to refuse in context.
 std::optional<JsonValue> parse_json(const SourceFile& source, Problems& problems, JsonLimits limits = {});
 
+// Parses `text`, a JSON text that stands at offset `base` of `placed_in` (its bytes there,
+// or a decoding of them of the same length): offsets and problems are placed in
+// `placed_in`, and the cost is that of `text` alone.
+std::optional<JsonValue> parse_json(const SourceFile& placed_in, std::string_view text, std::size_t base,
+                                    Problems& problems, JsonLimits limits = {});
+
 }  // namespace orchid

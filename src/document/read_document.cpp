@@ -137,19 +137,19 @@ std::optional<Document> read_document(const SourceFile& source, Problems& proble
   return doc;
 }
 
-std::optional<std::vector<Operation>> read_ops_json(const SourceFile& text, std::shared_ptr<const SourceFile> placed_in,
+std::optional<std::vector<Operation>> read_ops_tree(const JsonValue& root, std::shared_ptr<const SourceFile> placed_in,
                                                     Problems& problems, ReadLimits limits) {
-  auto root = parse_json(text, problems);
-  if (!root) return std::nullopt;
   FieldReader reader(std::move(placed_in), problems, limits);
-  return read_ops_root(reader, *root);
+  return read_ops_root(reader, root);
 }
 
 std::optional<std::vector<Operation>> read_ops_file(const std::string& path, Problems& problems, ReadLimits limits) {
   auto source = load_source(path, limits.max_file_bytes, problems);
   if (!source) return std::nullopt;
   auto shared = std::make_shared<const SourceFile>(std::move(*source));
-  return read_ops_json(*shared, shared, problems, limits);
+  auto root = parse_json(*shared, problems);
+  if (!root) return std::nullopt;
+  return read_ops_tree(*root, shared, problems, limits);
 }
 
 std::optional<Document> read_document_file(const std::string& path, Problems& problems, ReadLimits limits) {

@@ -9,6 +9,7 @@
 
 #include "document/document.h"
 #include "document/load_source.h"
+#include "document/json_tree.h"
 #include "document/read_limits.h"
 #include "base/problems.h"
 
@@ -27,11 +28,10 @@ std::optional<Document> read_document_file(const std::string& path, Problems& pr
 std::optional<std::vector<Operation>> read_ops_file(const std::string& path, Problems& problems,
                                                     ReadLimits limits = {});
 
-// The operations of an "orchid-ops/1" JSON text, parsed from `text` and placed in
-// `placed_in`: the same file, or one whose bytes stand at the same offsets (an SVG whose
-// <metadata> holds the JSON, `text` being it with every byte around the JSON blanked).
-// The operations remember `placed_in` for later messages.
-std::optional<std::vector<Operation>> read_ops_json(const SourceFile& text, std::shared_ptr<const SourceFile> placed_in,
+// The operations of an "orchid-ops/1" JSON tree, parsed from `placed_in` (the file
+// itself, or the SVG whose <metadata> holds the JSON). The operations remember
+// `placed_in` for later messages.
+std::optional<std::vector<Operation>> read_ops_tree(const JsonValue& root, std::shared_ptr<const SourceFile> placed_in,
                                                     Problems& problems, ReadLimits limits = {});
 
 }  // namespace orchid

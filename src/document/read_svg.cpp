@@ -65,7 +65,7 @@ std::vector<Component> components(const SvgWalk& walk, const SvgTree& tree, cons
   const std::vector<std::string> ids = part_ids(walk, tree, report);
   for (std::size_t i = 0; i < walk.parts.size(); ++i) {
     if (ids[i].empty() || walk.parts[i].broken) continue;
-    auto c = svg_component(walk.parts[i], tree, ids[i], limits.max_stroke_points, report);
+    auto c = svg_component(walk.parts[i], tree, ids[i], limits, report);
     if (!c) continue;
     for (const Component& other : out)
       if (other.id == c->id)

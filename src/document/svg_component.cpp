@@ -30,9 +30,9 @@ const char* role_name(SvgStrokeRole role) {
 
 class Assembler {
  public:
-  Assembler(const SvgPart& part, const SvgTree& tree, const std::string& id, std::size_t max_points,
+  Assembler(const SvgPart& part, const SvgTree& tree, const std::string& id, ReadLimits limits,
             const SvgReport& report)
-      : part_(part), tree_(tree), report_(report), max_points_(max_points) {
+      : part_(part), tree_(tree), report_(report), limits_(limits), max_points_(limits.max_stroke_points) {
     c_.id = id;
     c_.kind = part.kind;
     c_.offset = tree.elements[part.element].offset;
@@ -185,10 +185,9 @@ class Assembler {
   // data-orchid-modifiers: the JSON "modifiers" of a three-stroke part, read by the JSON
   // reader's rules and placed in the SVG.
   void modifiers(const XmlAttribute& m) {
-    const SourceFile json = json_in_svg(report_.source, m.value_offset, m.file_offset(m.value.size()));
-    auto root = parse_json(json, report_.problems);
+    auto root = parse_json_in_svg(report_.source, m.value_offset, m.file_offset(m.value.size()), report_.problems);
     if (!root) return void(ok_ = false);
-    FieldReader r(report_.shared, report_.problems, ReadLimits{});
+    FieldReader r(report_.shared, report_.problems, limits_);
     r.set_component(c_.id);
     const std::size_t before = r.problem_count();
     read_modifiers(r, &*root, c_);
@@ -198,6 +197,7 @@ class Assembler {
   const SvgPart& part_;
   const SvgTree& tree_;
   const SvgReport& report_;
+  ReadLimits limits_;
   std::size_t max_points_;
   Component c_;
   std::array<std::vector<const SvgPartStroke*>, 6> by_role_;
@@ -207,8 +207,8 @@ class Assembler {
 }  // namespace
 
 std::optional<Component> svg_component(const SvgPart& part, const SvgTree& tree, const std::string& id,
-                                       std::size_t max_points, const SvgReport& report) {
-  return Assembler(part, tree, id, max_points, report).run();
+                                       ReadLimits limits, const SvgReport& report) {
+  return Assembler(part, tree, id, limits, report).run();
 }
 
 }  // namespace orchid

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "document/component.h"
+#include "document/read_limits.h"
 #include "document/svg_part.h"
 #include "document/svg_report.h"
 #include "document/svg_tree.h"
@@ -16,8 +17,9 @@
 namespace orchid {
 
 // The component `part` makes, with the id `id`, an outline joined from several strokes
-// holding at most `max_points` (ReadLimits::max_stroke_points); nullopt with problems placed.
+// holding at most limits.max_stroke_points, its modifiers read within `limits`; nullopt
+// with problems placed.
 std::optional<Component> svg_component(const SvgPart& part, const SvgTree& tree, const std::string& id,
-                                       std::size_t max_points, const SvgReport& report);
+                                       ReadLimits limits, const SvgReport& report);
 
 }  // namespace orchid

@@ -38,7 +38,9 @@ std::optional<std::vector<Operation>> svg_metadata_ops(const SvgTree& tree, cons
     return std::nullopt;
   }
   const SvgText& json = *found[0];
-  return read_ops_json(json_in_svg(*source, json.offset, json.end), source, problems, limits);
+  auto root = parse_json_in_svg(*source, json.offset, json.end, problems);
+  if (!root) return std::nullopt;
+  return read_ops_tree(*root, source, problems, limits);
 }
 
 }  // namespace orchid

@@ -1,9 +1,9 @@
 // Operations kept in an SVG drawing (DESIGN.md section 3): an "orchid-ops/1" JSON
 // document as the text of a <metadata> element, or of a child element of one (Inkscape
 // keeps unknown metadata children, e.g. <orchid:ops xmlns:orchid="...">), plain or in a
-// CDATA section. It is read by the JSON operations reader from a copy of the SVG with
-// every byte around the JSON blanked (json_in_svg.h), so that each problem and each
-// operation is placed at its line and column of the SVG file.
+// CDATA section. It is read by the JSON operations reader from a decoded copy of the
+// JSON's bytes (json_in_svg.h), so that each problem and each operation is placed at its
+// line and column of the SVG file.
 #pragma once
 
 #include <cstddef>

@@ -365,8 +365,8 @@ TEST(ReadSvg, ReadsMetadataOperationsWrittenWithReferencesAsInkscapeSavesText) {
                                      "&quot;c&quot;, &quot;yaw&quot;: &quot;x&quot;}}]}</metadata>");
   const Problem p = only(bad);
   EXPECT_EQ(p.line, 3u);
-  // The string "x" stands where its opening quote was decoded: at the end of its &quot;.
-  const std::size_t quote = bad.find("&quot;x&quot;") + 5;
+  // The string "x" is placed at the '&' of the &quot; that opens it.
+  const std::size_t quote = bad.find("&quot;x&quot;");
   EXPECT_EQ(p.column, quote - bad.rfind('\n', quote));
   EXPECT_TRUE(says(p, "\"yaw\" must be a number")) << p.message;
 }
