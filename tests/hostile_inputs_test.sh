@@ -106,4 +106,22 @@ refused "a number after a huge attribute is placed" 65 "attribute.svg:1:1500122:
 refused "NaN in the width" 65 "in 'width'" "$orchidc" check "$tmp/nan.svg"
 refused "1e999 in a transform" 65 "in 'transform': a number is too large (1e999)" "$orchidc" check "$tmp/transform.svg"
 
+# XML that libxml2 (so Inkscape) refuses and pugixml does not check (review of issue 12, finding 2).
+python3 - "$tmp" <<'PY'
+import sys
+tmp = sys.argv[1]
+head = '<svg xmlns="http://www.w3.org/2000/svg" width="50mm" height="50mm" viewBox="0 0 50 50">\n'
+open(tmp + "/dup.svg", "w").write(head + '<path d="M0 0 L 10 0 L 10 10 Z" d="M 1 1"/>\n</svg>\n')
+open(tmp + "/roots.svg", "w").write(head + '<circle r="1"/>\n</svg>\n<extra/>\n')
+open(tmp + "/nul.svg", "w").write(head + '<circle r="1"/>\n</svg>\n\0')
+open(tmp + "/fffe.json", "w", encoding="utf-8").write('{"format": "orchid/1", "name": "a\ufffe", "components": '
+    '[{"id": "c", "kind": "cutout", "outline": [[0, 0], [1, 0], [0, 1]]}]}')
+PY
+refused "a repeated attribute" 65 "dup.svg:2:33: error: malformed XML: the attribute 'd' is given twice" "$orchidc" check "$tmp/dup.svg"
+refused "an element after the root" 65 "roots.svg:4:2: error: malformed XML: an element after the root" "$orchidc" check "$tmp/roots.svg"
+refused "a NUL byte" 65 "nul.svg:4:1: error: malformed XML: a NUL byte" "$orchidc" check "$tmp/nul.svg"
+refused "a name XML cannot hold is not written into an SVG" 65 "fffe.json:1:32: error: \"name\" has the noncharacter U+FFFE" \
+  "$orchidc" convert "$tmp/fffe.json" -o "$tmp/fffe.svg"
+[ ! -e "$tmp/fffe.svg" ] && ok "no SVG written for it" || bad "an SVG was written with U+FFFE"
+
 finish

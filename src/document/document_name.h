@@ -1,6 +1,7 @@
 // The rule for a document's "name" (DESIGN.md section 3), which names the glTF root node:
 // 1 to format::kMaxNameChars characters, counted in code points as JSON Schema counts
-// them, of valid UTF-8 with no control character (U+0000 to U+001F, DEL).
+// them, of valid UTF-8 with no control character (U+0000 to U+001F, DEL) nor U+FFFE or
+// U+FFFF, which XML cannot hold (the name is written into SVG by convert).
 #pragma once
 
 #include <string>

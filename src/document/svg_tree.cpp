@@ -55,6 +55,11 @@ bool copy_tree(const pugi::xml_node& root, const SourceFile& source, Problems& p
       return false;
     }
     e.attributes = scan_start_tag(source.text(), offset);
+    if (const XmlAttribute* again = repeated_attribute(e.attributes)) {
+      problems.at(source, again->name_offset, "",
+                  "malformed XML: the attribute " + quoted_input(again->name) + " is given twice in one tag");
+      return false;
+    }
     copy_texts(node, source.text(), e);
     const std::size_t index = tree.elements.size();
     if (parent != SvgElement::kNone) tree.elements[parent].children.push_back(index);
@@ -67,6 +72,28 @@ bool copy_tree(const pugi::xml_node& root, const SourceFile& source, Problems& p
   return true;
 }
 
+// XML 1.0 (section 2.1, document ::= prolog element Misc*) refuses what pugixml lets
+// through: an element after the root, or text (pugixml drops text outside the root, so
+// it is looked for after the file's last markup).
+bool nothing_after_root(const pugi::xml_document& doc, const SourceFile& source, Problems& problems) {
+  auto refuse = [&](std::size_t offset, const char* what) {
+    problems.at(source, offset, "",
+                std::string("malformed XML: ") + what +
+                    " after the root element's end (a document has one root: put it inside <svg>)");
+    return false;
+  };
+  bool root_seen = false;
+  for (pugi::xml_node c = doc.first_child(); c; c = c.next_sibling()) {
+    if (c.type() == pugi::node_element && root_seen) return refuse(static_cast<std::size_t>(c.offset_debug()), "an element");
+    root_seen = root_seen || c.type() == pugi::node_element;
+  }
+  const std::string& text = source.text();
+  const std::size_t last = text.rfind('>');
+  const std::size_t tail = last == std::string::npos ? last : text.find_first_not_of(" \t\r\n", last + 1);
+  if (tail != std::string::npos) return refuse(tail, "text");
+  return true;
+}
+
 }  // namespace
 
 const XmlAttribute* SvgElement::attribute(std::string_view qualified) const {
@@ -76,6 +103,11 @@ const XmlAttribute* SvgElement::attribute(std::string_view qualified) const {
 }
 
 std::optional<SvgTree> parse_svg_tree(const SourceFile& source, Problems& problems, SvgTreeLimits limits) {
+  // XML 1.0 section 2.2 (Char) has no character 0; pugixml reads a NUL as the end of a text.
+  if (const std::size_t nul = source.text().find('\0'); nul != std::string::npos) {
+    problems.at(source, nul, "", "malformed XML: a NUL byte (character 0, which XML does not allow)");
+    return std::nullopt;
+  }
   pugi::xml_document doc;
   // parse_default decodes the five entities and character references and skips a
   // DOCTYPE whole: no entity it declares is expanded, no SYSTEM file is read.
@@ -86,6 +118,7 @@ std::optional<SvgTree> parse_svg_tree(const SourceFile& source, Problems& proble
                 std::string("malformed XML: ") + result.description());
     return std::nullopt;
   }
+  if (!nothing_after_root(doc, source, problems)) return std::nullopt;
   const pugi::xml_node root = doc.document_element();
   if (local_name(root.name()) != "svg") {
     problems.at(source, static_cast<std::size_t>(root.offset_debug()), "",

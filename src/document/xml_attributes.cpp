@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <string_view>
+#include <unordered_set>
 
 namespace orchid {
 namespace {
@@ -119,6 +121,15 @@ std::vector<XmlAttribute> scan_start_tag(std::string_view text, std::size_t name
     out.push_back(std::move(a));
     i = close + 1;
   }
+}
+
+const XmlAttribute* repeated_attribute(const std::vector<XmlAttribute>& attributes) {
+  if (attributes.size() < 2) return nullptr;
+  std::unordered_set<std::string_view> seen;
+  seen.reserve(attributes.size());
+  for (const XmlAttribute& a : attributes)
+    if (!seen.insert(a.name).second) return &a;
+  return nullptr;
 }
 
 }  // namespace orchid

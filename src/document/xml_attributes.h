@@ -39,4 +39,9 @@ std::size_t reference_end(std::string_view text, std::size_t amp, std::size_t en
 // `text` whatever it meets, and never reads past either.
 std::vector<XmlAttribute> scan_start_tag(std::string_view text, std::size_t name_offset);
 
+// The first attribute of `attributes` whose name an earlier one has already (XML 1.0
+// section 3.1, "Unique Att Spec": such a tag is not well formed, and pugixml does not
+// check it); nullptr if none. Linear in the number of attributes.
+const XmlAttribute* repeated_attribute(const std::vector<XmlAttribute>& attributes);
+
 }  // namespace orchid

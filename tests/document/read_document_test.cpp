@@ -211,6 +211,14 @@ TEST(ReadDocument, RefusesControlCharactersInTheNameWithTheirPlace) {
   EXPECT_EQ(name_problem("tab\\there"), "\"name\" has a control character (at byte 3)");
 }
 
+// Review finding 2: convert wrote such a name into an SVG that Inkscape refuses to open
+// (XML 1.0's Char has no U+FFFE nor U+FFFF, not even as a character reference).
+TEST(ReadDocument, RefusesTheNoncharactersXmlCannotHoldInTheName) {
+  EXPECT_EQ(name_problem("ab\\ufffe"), "\"name\" has the noncharacter U+FFFE (at byte 2), which XML and so SVG cannot hold");
+  EXPECT_EQ(name_problem("\\uffff"), "\"name\" has the noncharacter U+FFFF (at byte 0), which XML and so SVG cannot hold");
+  EXPECT_EQ(name_problem("\\ufffd\\uefbf"), "");  // the replacement character and its neighbours are fine
+}
+
 TEST(ReadDocument, QuotesAndCutsEchoedUnitsAndIds) {
   const Problem units = test::only_read(R"({"format": "orchid/1", "units": "\u001b]0;x\u0007", "components": [
     {"id": "m", "kind": "cutout", "outline": [[0,0],[1,0],[0,1]]}]})");

@@ -392,6 +392,36 @@ TEST(ReadSvg, ReadsModifiersAsJsonInAnAttribute) {
 
 // --- hostile input ---
 
+// Review finding 2: pugixml does not check these well-formedness constraints of XML 1.0,
+// and libxml2 (so Inkscape) refuses each.
+TEST(ReadSvg, RefusesARepeatedAttributeAtItsSecondName) {
+  const std::string svg = mm_drawing(R"(<path d="M0 0 L 10 0 L 10 10 Z" d="M 1 1"/>)");
+  const Problem p = only(svg);
+  EXPECT_EQ(p.line, 2u);
+  EXPECT_EQ(p.column, svg.find("d=\"M 1") - svg.find('\n'));
+  EXPECT_EQ(p.message, "malformed XML: the attribute 'd' is given twice in one tag");
+  std::string many = "<g";  // found in linear time among many
+  for (int i = 0; i < 100000; ++i) many += " a" + std::to_string(i) + "=\"1\"";
+  EXPECT_TRUE(says(only(mm_drawing(many + " a99999=\"2\"/>")), "'a99999' is given twice"));
+}
+
+TEST(ReadSvg, RefusesAnElementOrTextAfterTheRoot) {
+  const std::string svg = mm_drawing("<circle id=\"c\" r=\"1\"/>") + "<extra/>\n";
+  const Problem p = only(svg);
+  EXPECT_EQ(p.line, 4u);
+  EXPECT_TRUE(says(p, "malformed XML: an element after the root element's end")) << p.message;
+  EXPECT_TRUE(says(only(mm_drawing("<circle id=\"c\" r=\"1\"/>") + "words\n"), "malformed XML: text after the root"));
+  good(mm_drawing("<circle id=\"c\" r=\"1\"/>") + "<!-- a comment --><?pi x?>\n");  // Misc is allowed
+}
+
+TEST(ReadSvg, RefusesANulByteWithItsPlace) {
+  const std::string svg = mm_drawing("<circle id=\"c\" r=\"1\"/>") + std::string(1, '\0');
+  const Problem p = only(svg);
+  EXPECT_EQ(p.line, 4u);
+  EXPECT_EQ(p.column, 1u);
+  EXPECT_EQ(p.message, "malformed XML: a NUL byte (character 0, which XML does not allow)");
+}
+
 TEST(ReadSvg, EntitiesStayInertBillionLaughsAndExternalFiles) {
   std::string laughs = "<?xml version=\"1.0\"?>\n<!DOCTYPE svg [\n<!ENTITY lol \"lol\">\n";
   for (int i = 1; i < 10; ++i)
