@@ -56,11 +56,29 @@ class Assembler {
     ok_ = false;
   }
   std::size_t at(const SvgPartStroke& s) const { return tree_.elements[s.element].offset; }
-  // A stroke for a message: 'ID', or "the <path> at line N" when it has no id.
+  // A stroke for a message: 'ID', or "the <path> at line N" when it has no id; a subpath
+  // of a compound path (Inkscape's Path > Combine) as "subpath K of" it.
   std::string name(const SvgPartStroke& s) const {
+    const std::size_t k = subpath_number(s);
+    return (k ? "subpath " + std::to_string(k) + " of " : std::string()) + element_name(s);
+  }
+  std::string element_name(const SvgPartStroke& s) const {
     const SvgElement& e = tree_.elements[s.element];
     if (const XmlAttribute* id = e.attribute("id")) return quoted_input(id->value);
     return "the <" + e.name.substr(0, 16) + "> at line " + std::to_string(report_.source.line_column(e.offset).line);
+  }
+  // The 1-based number of `s` among the subpaths of its element; 0 when it is the only one.
+  std::size_t subpath_number(const SvgPartStroke& s) const {
+    std::size_t number = 0, count = 0;
+    for (const SvgPartStroke& o : part_.strokes)
+      if (o.element == s.element && ++count && &o == &s) number = count;
+    return count > 1 ? number : 0;
+  }
+  // Two strokes for a message, which may be subpaths of one compound path.
+  std::string two(const SvgPartStroke& a, const SvgPartStroke& b) const {
+    if (a.element != b.element) return name(a) + " and " + name(b);
+    return "subpaths " + std::to_string(subpath_number(a)) + " and " + std::to_string(subpath_number(b)) + " of " +
+           element_name(a) + ", a compound path that Inkscape's Path > Break Apart splits";
   }
 
   // Every stroke into its role's list; a lone closed stroke with none is the outline.
@@ -70,7 +88,7 @@ class Assembler {
       (s.role == SvgStrokeRole::None ? unnamed : by_role_[static_cast<int>(s.role)]).push_back(&s);
     const std::string roles = " (give each a data-orchid-stroke: axis, left, right, outline or profile)";
     if (unnamed.size() > 1) {
-      error(at(*unnamed[1]), "more than one stroke has no role: " + name(*unnamed[0]) + " and " + name(*unnamed[1]) +
+      error(at(*unnamed[1]), "more than one stroke has no role: " + two(*unnamed[0], *unnamed[1]) +
                                  (unnamed.size() > 2 ? " and " + std::to_string(unnamed.size() - 2) + " more" : "") +
                                  roles);
       return false;
@@ -89,8 +107,7 @@ class Assembler {
     for (SvgStrokeRole role : {SvgStrokeRole::Axis, SvgStrokeRole::Left, SvgStrokeRole::Right, SvgStrokeRole::Profile}) {
       const auto& list = by_role_[static_cast<int>(role)];
       if (list.size() > 1)
-        error(at(*list[1]), std::string("two strokes are the ") + role_name(role) + ": " + name(*list[0]) + " and " +
-                                name(*list[1]));
+        error(at(*list[1]), std::string("two strokes are the ") + role_name(role) + ": " + two(*list[0], *list[1]));
     }
     return ok_;
   }
@@ -112,7 +129,7 @@ class Assembler {
     }
     for (const SvgPartStroke* p : pieces)
       if (p->stroke.closed)
-        return error(at(*pieces[1]), "two outlines in one component: " + name(*pieces[0]) + " and " + name(*pieces[1]) +
+        return error(at(*pieces[1]), "two outlines in one component: " + two(*pieces[0], *pieces[1]) +
                                          " (an outline in several strokes is made of open ones)");
     std::vector<Stroke> strokes;
     for (const SvgPartStroke* p : pieces) strokes.push_back(stroke_of(*p));

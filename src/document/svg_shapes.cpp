@@ -4,6 +4,7 @@
 #include "document/svg_shapes.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
@@ -23,33 +24,47 @@ struct ShapeReader {
   bool ok = true;
 
   // A coordinate or length attribute in user units (a unit converts at 96 px to the
-  // inch, as SVG says); `fallback` when absent.
-  double length(const char* name, double fallback) {
+  // inch, as SVG says); `fallback` when absent, nullopt (a problem placed) when wrong.
+  std::optional<double> parsed(const char* name, double fallback) {
     const XmlAttribute* a = e.attribute(name);
     if (!a) return fallback;
     SvgSyntaxError err;
     auto l = parse_svg_length(a->value, err);
     if (!l) {
       report.syntax(*a, err, component), ok = false;
-      return fallback;
+      return std::nullopt;
     }
     if (l->unit == SvgUnit::None || l->unit == SvgUnit::Px) return l->value;
     auto mm = svg_unit_mm(l->unit);
     if (!mm) {
-      report.at(a->value_offset, component, std::string("in ") + name + ": percentages, em and ex have no size here");
+      report.at(a->value_offset, component, std::string("in '") + name + "': percentages, em and ex have no size here");
       ok = false;
-      return fallback;
+      return std::nullopt;
     }
     return l->value * *mm * kPxPerMm;
   }
+  double length(const char* name, double fallback) { return parsed(name, fallback).value_or(fallback); }
   // A radius or size: negative is an error (SVG 1.1 section 9), zero renders nothing.
   double size(const char* name, double fallback) {
-    const double x = length(name, fallback);
-    if (x < 0 && e.attribute(name)) {
-      report.at(e.attribute(name)->value_offset, component, std::string("in ") + name + ": a negative size");
+    const std::optional<double> x = parsed(name, fallback);
+    if (x && *x < 0 && e.attribute(name)) {
+      report.at(e.attribute(name)->value_offset, component, std::string("in '") + name + "': a negative size");
       ok = false;
     }
-    return x;
+    return x.value_or(fallback);
+  }
+  // `a` + `b` (a coordinate and a size the shape reaches to), which must be a finite
+  // number: a message of the shape's own attributes, not of the path data it stands for.
+  bool reaches(double a, double b, const char* what) {
+    if (std::isfinite(a + b) && std::isfinite(a - b)) return true;
+    report.at(e.offset, component, std::string(what) + " is past the largest number (" + number_text(a) + " and " +
+                                       number_text(b) + ")");
+    return ok = false;
+  }
+  static std::string number_text(double x) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%g", x);
+    return buf;
   }
 };
 
@@ -87,11 +102,14 @@ std::string shape_path(std::string_view name, ShapeReader& r) {
     if (rx < 0) rx = std::max(ry, 0.0);  // one radius given stands for both
     if (ry < 0) ry = rx;
     if (w <= 0 || h <= 0 || !r.ok) return "";
+    if (!r.reaches(x, w, "x + width") || !r.reaches(y, h, "y + height")) return "";
     return rect_path(x, y, w, h, std::min(rx, w / 2), std::min(ry, h / 2));
   }
   const double cx = r.length("cx", 0), cy = r.length("cy", 0);
   const double rx = r.size(name == "circle" ? "r" : "rx", 0), ry = name == "circle" ? rx : r.size("ry", 0);
   if (rx <= 0 || ry <= 0 || !r.ok) return "";
+  const bool circle = name == "circle";
+  if (!r.reaches(cx, rx, circle ? "cx + r" : "cx + rx") || !r.reaches(cy, ry, circle ? "cy + r" : "cy + ry")) return "";
   return ellipse_path(cx, cy, rx, ry);
 }
 

@@ -293,6 +293,36 @@ TEST(ReadSvg, NamesTheStrokesOfAGroupWithNoRoles) {
   EXPECT_TRUE(says(only(mm_drawing(R"(<path id="loose" d="M0 0 L 1 1"/>)")), "the open stroke 'loose'"));
 }
 
+// Review finding 9: the subpaths of a compound path (Path > Combine) share one element.
+TEST(ReadSvg, NamesTheSubpathsOfACompoundPath) {
+  const Problem lone = only(mm_drawing(R"(<path d="M 0 0 l 10 0 z l 0 10 l -10 0 z"/>)"));
+  EXPECT_TRUE(says(lone, "more than one stroke has no role: subpaths 1 and 2 of the <path> at line 2, a compound "
+                         "path that Inkscape's Path > Break Apart splits (give each")) << lone.message;
+  const Problem axis = only(mm_drawing(R"(<g id="p" data-orchid-kind="petal">
+      <path data-orchid-stroke="axis" d="M0 0 L0 9 M 1 0 L 1 9"/><path data-orchid-stroke="left" d="M0 0 L-3 5 L0 9"/>
+      <path data-orchid-stroke="right" d="M0 0 L3 5 L0 9"/></g>)"));
+  EXPECT_TRUE(says(axis, "two strokes are the axis: subpaths 1 and 2 of the <path> at line 3, a compound path"))
+      << axis.message;
+  const Problem three = only(mm_drawing(R"(<g id="g" data-orchid-kind="petal"><path id="c" d="M0 0 L 1 1 M 2 2 L 3 3 M 4 4 L 5 5"/></g>)"));
+  EXPECT_TRUE(says(three, "subpaths 1 and 2 of 'c'")) << three.message;
+}
+
+// Review findings 4 and 8: a shape's own attributes are named, not the path data it
+// stands for, and a radius that is not a number is one error, not also "negative".
+TEST(ReadSvg, NamesTheShapesAttributesWhenTheyOverflowOrAreNotNumbers) {
+  const Problem rect = only(mm_drawing(R"(<rect x="1e308" y="0" width="1e308" height="10"/>)"));
+  EXPECT_EQ(rect.message, "x + width is past the largest number (1e+308 and 1e+308)");
+  EXPECT_EQ(rect.column, 2u);
+  EXPECT_EQ(only(mm_drawing(R"(<circle cx="1" cy="-1e308" r="1e308"/>)")).message,
+            "cy + r is past the largest number (-1e+308 and 1e+308)");
+  EXPECT_EQ(only(mm_drawing(R"(<ellipse cx="1e308" rx="1e308" ry="1"/>)")).message,
+            "cx + rx is past the largest number (1e+308 and 1e+308)");
+  const Problem nan = only(mm_drawing(R"(<rect width="10" height="10" rx="nan"/>)"));
+  EXPECT_TRUE(says(nan, "in 'rx': expected a number")) << nan.message;
+  EXPECT_EQ(only(mm_drawing(R"(<rect width="10" height="-1"/>)")).message, "in 'height': a negative size");
+  EXPECT_EQ(only(mm_drawing(R"(<circle r="10%"/>)")).message, "in 'r': percentages, em and ex have no size here");
+}
+
 TEST(ReadSvg, RefusesTwoOutlinesAndAThreeStrokePartMissingARole) {
   const Problem two = only(mm_drawing(R"(<g id="g" data-orchid-kind="cutout">
       <circle id="a" r="1" data-orchid-stroke="outline"/><circle id="b" r="2"/></g>)"));
