@@ -202,7 +202,12 @@ class Assembler {
   // data-orchid-modifiers: the JSON "modifiers" of a three-stroke part, read by the JSON
   // reader's rules and placed in the SVG.
   void modifiers(const XmlAttribute& m) {
-    auto root = parse_json_in_svg(report_.source, m.value_offset, m.file_offset(m.value.size()), report_.problems);
+    Problems syntax;  // the parser's problems, given the component's name like the reader's
+    auto root = parse_json_in_svg(report_.source, m.value_offset, m.file_offset(m.value.size()), syntax);
+    for (Problem p : syntax.list()) {
+      p.component = c_.id;
+      report_.problems.add(std::move(p));
+    }
     if (!root) return void(ok_ = false);
     FieldReader r(report_.shared, report_.problems, limits_);
     r.set_component(c_.id);

@@ -52,9 +52,13 @@ bool read_group(SvgScanner& in, char command, std::size_t group_offset, int coun
       n[k] = flag ? 1 : 0;
       continue;
     }
-    if (!in.at_number())
-      return svg_fail(error, group_offset, "'" + std::string(1, command) + "' needs " + std::to_string(count) +
-                                               (count == 1 ? " number, found " : " numbers, found ") + std::to_string(k));
+    if (!in.at_number()) {
+      const std::string needs = "'" + std::string(1, command) + "' needs " + std::to_string(count) +
+                                (count == 1 ? " number, found " : " numbers, found ") + std::to_string(k);
+      if (in.at_end() || argument_count(in.peek()) >= 0) return svg_fail(error, group_offset, needs);
+      // Neither a number nor the next command (NaN, --5): say what stands there, at it.
+      return svg_fail(error, in.offset(), needs + ", then " + in.quoted_char() + ", which does not start a number");
+    }
     if (!in.number(n[k], error)) return false;
   }
   return true;

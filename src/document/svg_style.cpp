@@ -1,8 +1,26 @@
-// Style properties: `style` is CSS declarations, "name: value; ...".
+// Style properties: `style` is CSS declarations, "name: value; ...". CSS is ASCII
+// case-insensitive in property names and keywords (CSS 2.1 section 4.1.3), so
+// "DISPLAY: None" hides as "display:none" does.
 #include "document/svg_style.h"
 
 namespace orchid {
 namespace {
+
+char lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
+
+bool same_ignoring_case(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (lower(a[i]) != lower(b[i])) return false;
+  return true;
+}
+
+// A keyword value in lower case; nullopt stays nullopt.
+std::optional<std::string> keyword(std::optional<std::string> value) {
+  if (value)
+    for (char& c : *value) c = lower(c);
+  return value;
+}
 
 std::string_view trim(std::string_view s) {
   const char* space = " \t\r\n";
@@ -28,7 +46,7 @@ std::optional<std::string> svg_property(const SvgElement& e, std::string_view na
       const std::string_view decl = rest.substr(0, semi);
       rest = semi == std::string_view::npos ? std::string_view{} : rest.substr(semi + 1);
       const std::size_t colon = decl.find(':');
-      if (colon != std::string_view::npos && trim(decl.substr(0, colon)) == name) found = clean(decl.substr(colon + 1));
+      if (colon != std::string_view::npos && same_ignoring_case(trim(decl.substr(0, colon)), name)) found = clean(decl.substr(colon + 1));
     }
     if (found) return found;  // the last declaration wins, as in CSS
   }
@@ -36,10 +54,12 @@ std::optional<std::string> svg_property(const SvgElement& e, std::string_view na
   return std::nullopt;
 }
 
-bool svg_display_none(const SvgElement& e) { return svg_property(e, "display") == std::optional<std::string>("none"); }
+bool svg_display_none(const SvgElement& e) {
+  return keyword(svg_property(e, "display")) == std::optional<std::string>("none");
+}
 
 bool svg_visible(const SvgElement& e, bool parent_visible) {
-  const auto v = svg_property(e, "visibility");
+  const auto v = keyword(svg_property(e, "visibility"));
   if (!v || *v == "inherit") return parent_visible;
   return *v != "hidden" && *v != "collapse";
 }

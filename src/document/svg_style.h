@@ -13,7 +13,8 @@
 namespace orchid {
 
 // The value of the property `name` for `e`: from its style attribute if there, else its
-// presentation attribute; trimmed, "!important" dropped; nullopt when neither says.
+// presentation attribute (a name in `style` matched in any case, as CSS does); trimmed,
+// "!important" dropped; nullopt when neither says.
 std::optional<std::string> svg_property(const SvgElement& e, std::string_view name);
 
 // Whether display:none hides `e` (and so everything inside it).

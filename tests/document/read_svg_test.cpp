@@ -416,6 +416,7 @@ TEST(ReadSvg, ReadsModifiersAsJsonInAnAttribute) {
   const Problem p = only(mm_drawing(petal));
   EXPECT_EQ(p.line, 3u);
   EXPECT_EQ(p.column, 107u);  // the X, a JSON syntax error placed in the SVG
+  EXPECT_EQ(p.component, "p");  // named like the reader's own problems (review finding 5)
   EXPECT_TRUE(says(only(mm_drawing(R"(<circle r="1" data-orchid-modifiers='[{"along": [[0, 0], [1, 1]]}]'/>)")),
                    "\"modifiers\" warp three-stroke parts only"));
 }

@@ -471,7 +471,10 @@ TEST(SvgPath, ErrorsNameTheOffendingCommandOrNumberAndItsOffset) {
       {"  10 20", 2, "expected a path command before the number"},
       {"M 0 0 Z 5", 8, "'Z' takes no numbers"},
       {"M 0 0 L 1 1 .", 12, "'.' does not start a number"},
-      {"M 0 0 L 1,,2", 6, "'L' needs 2 numbers, found 1"},
+      {"M 0 0 L 1,,2", 10, "'L' needs 2 numbers, found 1, then ',', which does not start a number"},
+      {"M 0 0 L NaN 5", 8, "'L' needs 2 numbers, found 0, then 'N', which does not start a number"},
+      {"M 0 0 L --5 1", 8, "'L' needs 2 numbers, found 0, then '-', which does not start a number"},
+      {"M 0 0 L 1 \xc3\xa9", 10, "'L' needs 2 numbers, found 1, then '\xc3\xa9', which does not start a number"},
       {"m 1e308 0 l 1e308 0", 10, "the path's coordinates are too large for the canvas"},
   };
   for (const ErrorCase& c : cases) {

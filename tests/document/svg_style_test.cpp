@@ -21,6 +21,16 @@ TEST(SvgStyle, TheStyleAttributeOverridesThePresentationAttribute) {
   EXPECT_EQ(svg_property(element(R"(<g style="a:1;a:2"/>)"), "a"), std::optional<std::string>("2"));
 }
 
+// Review finding 10: CSS names and keywords are case-insensitive.
+TEST(SvgStyle, PropertyNamesInStyleAndKeywordsMatchInAnyCase) {
+  EXPECT_TRUE(svg_display_none(element(R"(<g style="DISPLAY : none"/>)")));
+  EXPECT_TRUE(svg_display_none(element(R"(<g style="Display:None"/>)")));
+  EXPECT_TRUE(svg_display_none(element(R"(<g display="NONE"/>)")));
+  EXPECT_FALSE(svg_display_none(element(R"(<g style="display:none; DISPLAY:inline"/>)")));  // the last wins
+  EXPECT_FALSE(svg_visible(element(R"(<g style="Visibility: HIDDEN"/>)"), true));
+  EXPECT_TRUE(svg_visible(element(R"(<g visibility="Visible"/>)"), false));
+}
+
 TEST(SvgStyle, VisibilityIsInheritedAndMaySayVisibleAgain) {
   EXPECT_FALSE(svg_visible(element(R"(<g visibility="hidden"/>)"), true));
   EXPECT_FALSE(svg_visible(element(R"(<g style="visibility:collapse"/>)"), true));
