@@ -118,6 +118,18 @@ std::optional<std::vector<Operation>> read_ops_root(FieldReader& r, const JsonVa
   return ops;
 }
 
+// A file saved as UTF-16 (as some Windows tools save SVG) begins with its byte-order mark
+// FF FE or FE FF, or, without one, has a zero byte beside its first '<' or '{'.
+bool refuse_utf16(const SourceFile& source, Problems& problems) {
+  const std::string_view t = source.text();
+  const bool bom = t.substr(0, 2) == "\xFF\xFE" || t.substr(0, 2) == "\xFE\xFF";
+  const bool zeros = t.size() >= 2 && ((t[0] == '\0' && (t[1] == '<' || t[1] == '{')) ||
+                                       (t[1] == '\0' && (t[0] == '<' || t[0] == '{')));
+  if (!bom && !zeros) return false;
+  problems.at(source, 0, "", "the file is UTF-16, which is not read: save it as UTF-8");
+  return true;
+}
+
 }  // namespace
 
 std::optional<Document> read_document(const SourceFile& source, Problems& problems, ReadLimits limits) {
@@ -127,6 +139,7 @@ std::optional<Document> read_document(const SourceFile& source, Problems& proble
                       std::to_string(limits.max_file_bytes)});
     return std::nullopt;
   }
+  if (refuse_utf16(source, problems)) return std::nullopt;
   if (looks_like_xml(source.text())) return read_svg(source, problems, limits);
   auto root = parse_json(source, problems);
   if (!root) return std::nullopt;
@@ -146,6 +159,14 @@ std::optional<std::vector<Operation>> read_ops_tree(const JsonValue& root, std::
 std::optional<std::vector<Operation>> read_ops_file(const std::string& path, Problems& problems, ReadLimits limits) {
   auto source = load_source(path, limits.max_file_bytes, problems);
   if (!source) return std::nullopt;
+  if (refuse_utf16(*source, problems)) return std::nullopt;
+  if (looks_like_xml(source->text())) {
+    problems.at(*source, 0, "",
+                "this is an XML file (an SVG?), but --ops takes a JSON operations file, {\"format\": "
+                "\"orchid-ops/1\", \"operations\": [...]}; an SVG drawing keeps its operations in its "
+                "<metadata>, read with the drawing itself");
+    return std::nullopt;
+  }
   auto shared = std::make_shared<const SourceFile>(std::move(*source));
   auto root = parse_json(*shared, problems);
   if (!root) return std::nullopt;

@@ -165,6 +165,32 @@ std::optional<std::vector<Operation>> read_ops(const std::string& text, Problems
   return ops;
 }
 
+// Review finding 10: these said "invalid JSON ... last read: '<'".
+TEST(ReadOpsFile, SaysThatAnSvgIsNotAnOperationsFile) {
+  Problems problems;
+  EXPECT_FALSE(read_ops("<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\"/>\n", problems));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems.list()[0].line, 1u);
+  EXPECT_NE(problems.list()[0].message.find("--ops takes a JSON operations file"), std::string::npos);
+  EXPECT_NE(problems.list()[0].message.find("<metadata>"), std::string::npos);
+}
+
+TEST(ReadDocument, SaysThatUtf16IsNotReadAndToSaveAsUtf8) {
+  const std::string svg = "<svg/>";
+  std::string le = "\xFF\xFE", be = "\xFE\xFF", bare;
+  for (char c : svg) le += std::string{c, '\0'}, be += std::string{'\0', c}, bare += std::string{c, '\0'};
+  for (const std::string& text : {le, be, bare, std::string("{\0\"\0", 4)}) {
+    Problems problems;
+    EXPECT_FALSE(read_document(SourceFile("d.svg", text), problems));
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems.list()[0].message, "the file is UTF-16, which is not read: save it as UTF-8");
+    EXPECT_EQ(problems.list()[0].column, 1u);
+  }
+  Problems problems;
+  EXPECT_FALSE(read_ops(le, problems));
+  EXPECT_EQ(problems.list().at(0).message, "the file is UTF-16, which is not read: save it as UTF-8");
+}
+
 TEST(ReadOpsFile, ReadsTheOperationsOfAnOrchidOpsFile) {
   Problems problems;
   const auto ops = read_ops(R"({"format": "orchid-ops/1", "operations": [{"rotate": {"component": "c", "pitch": 20}}]})", problems);
