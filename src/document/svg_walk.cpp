@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "document/svg_orchid_attributes.h"
 #include "document/svg_style.h"
@@ -91,8 +93,38 @@ class Walker {
     return id ? id->value : "";
   }
 
+  // SVG 1.1 section 5.8.2: a <switch> draws only its first direct child whose conditions
+  // hold. No extension is supported, so requiredExtensions fails (as Illustrator's
+  // foreignObject wants); requiredFeatures holds (SVG 2 drops it); systemLanguage holds
+  // for English, so that the choice does not depend on the machine.
+  std::optional<std::size_t> switch_choice(const SvgElement& e) const {
+    for (std::size_t child : e.children) {
+      const SvgElement& c = tree_.elements[child];
+      if (names_.local(c).empty() || c.attribute("requiredExtensions")) continue;
+      if (const XmlAttribute* l = c.attribute("systemLanguage"); l && !speaks_english(l->value)) continue;
+      return child;
+    }
+    return std::nullopt;
+  }
+  static bool speaks_english(std::string_view languages) {
+    for (std::size_t at = 0; at <= languages.size();) {
+      const std::size_t comma = std::min(languages.find(',', at), languages.size());
+      std::string_view tag = languages.substr(at, comma - at);
+      while (!tag.empty() && tag.front() == ' ') tag.remove_prefix(1);
+      if (tag.size() >= 2 && std::tolower(static_cast<unsigned char>(tag[0])) == 'e' &&
+          std::tolower(static_cast<unsigned char>(tag[1])) == 'n' && (tag.size() == 2 || tag[2] == '-' || tag[2] == ' '))
+        return true;
+      at = comma + 1;
+    }
+    return false;
+  }
+
   void push_children(const Frame& f) {
-    const auto& kids = element(f).children;
+    const SvgElement& e = element(f);
+    std::vector<std::size_t> chosen;
+    if (names_.local(e) == "switch")
+      if (auto only = switch_choice(e)) chosen.push_back(*only);
+    const auto& kids = names_.local(e) == "switch" ? chosen : e.children;
     for (auto it = kids.rbegin(); it != kids.rend(); ++it) {
       Frame child = f;
       child.element = *it;
@@ -126,10 +158,11 @@ class Walker {
       ok_ = false;
       return;
     }
-    if ((name != "g" && name != "a" && !is_svg_shape(name)) || svg_display_none(e)) return;
+    const bool container = name == "g" || name == "a" || name == "switch";
+    if ((!container && !is_svg_shape(name)) || svg_display_none(e)) return;
     if (!transformed(e, f)) return;
     f.visible = svg_visible(e, f.visible);
-    if (name == "g" || name == "a")
+    if (container)
       group(e, f);
     else
       shape(e, name, f);

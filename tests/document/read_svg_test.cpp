@@ -177,6 +177,23 @@ TEST(ReadSvg, NestedTransformsComposeParentThenChild) {
   EXPECT_NEAR(p.y, -2, 1e-12);
 }
 
+// Review finding 10: a <switch>'s children were dropped without a word.
+TEST(ReadSvg, ASwitchDrawsItsFirstChildThatApplies) {
+  const Document one = good(mm_drawing(R"svg(<switch transform="translate(1 0)"><circle id="c" cx="10" cy="10" r="5"/>
+      <circle id="d" r="1"/></switch>)svg"));
+  ASSERT_EQ(one.components.size(), 1u);
+  EXPECT_EQ(one.components[0].id, "c");
+  double right = -1e9;
+  for (Vec2 p : one.components[0].outline.points) right = std::max(right, p.x);
+  EXPECT_NEAR(right, 16, 1e-9);  // the switch's transform applies
+  // Illustrator's: an extension's foreignObject first, then the drawing; a language variant.
+  const Document ai = good(mm_drawing(R"(<switch><foreignObject requiredExtensions="http://ns.adobe.com/AI/10.0/"/>
+      <circle id="fr" systemLanguage="fr" r="1"/><g id="g" systemLanguage="de, en-GB" data-orchid-kind="petal">
+      <circle r="2"/></g><circle id="last" r="3"/></switch>)"));
+  ASSERT_EQ(ai.components.size(), 1u);
+  EXPECT_EQ(ai.components[0].id, "g");
+}
+
 TEST(ReadSvg, SkipsWhatIsHiddenEvenWhenAGroupOrLayerHidesIt) {
   const Document doc = good(mm_drawing(R"(
     <g style="display:none"><g><circle id="hidden1" r="3"/></g></g>
