@@ -438,6 +438,21 @@ TEST(ReadSvg, ReadsModifiersAsJsonInAnAttribute) {
                    "\"modifiers\" warp three-stroke parts only"));
 }
 
+// Review finding 10: the modifiers were read with the default limits, not the reader's.
+TEST(ReadSvg, ReadsModifiersWithinTheReadersLimits) {
+  const std::string petal = mm_drawing(R"(<g id="p" data-orchid-kind="petal"
+      data-orchid-modifiers='[{"along": [[0, 0], [0.3, 1], [0.6, 1], [1, 0]]}]'>
+      <path data-orchid-stroke="axis" d="M0 0 L0 9"/><path data-orchid-stroke="left" d="M0 0 L-3 5 L0 9"/>
+      <path data-orchid-stroke="right" d="M0 0 L3 5 L0 9"/></g>)");
+  good(petal);
+  ReadLimits limits;
+  limits.max_stroke_points = 3;
+  Problems problems;
+  EXPECT_FALSE(read_document(SourceFile("d.svg", petal), problems, limits));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems.list()[0].message, "\"along\" has 4 points, more than the limit of 3");
+}
+
 // --- hostile input ---
 
 // Review finding 2: pugixml does not check these well-formedness constraints of XML 1.0,
