@@ -177,6 +177,23 @@ TEST(ReadSvg, NestedTransformsComposeParentThenChild) {
   EXPECT_NEAR(p.y, -2, 1e-12);
 }
 
+// Review finding 10: a <switch>'s children were dropped without a word.
+TEST(ReadSvg, ASwitchDrawsItsFirstChildThatApplies) {
+  const Document one = good(mm_drawing(R"svg(<switch transform="translate(1 0)"><circle id="c" cx="10" cy="10" r="5"/>
+      <circle id="d" r="1"/></switch>)svg"));
+  ASSERT_EQ(one.components.size(), 1u);
+  EXPECT_EQ(one.components[0].id, "c");
+  double right = -1e9;
+  for (Vec2 p : one.components[0].outline.points) right = std::max(right, p.x);
+  EXPECT_NEAR(right, 16, 1e-9);  // the switch's transform applies
+  // Illustrator's: an extension's foreignObject first, then the drawing; a language variant.
+  const Document ai = good(mm_drawing(R"(<switch><foreignObject requiredExtensions="http://ns.adobe.com/AI/10.0/"/>
+      <circle id="fr" systemLanguage="fr" r="1"/><g id="g" systemLanguage="de, en-GB" data-orchid-kind="petal">
+      <circle r="2"/></g><circle id="last" r="3"/></switch>)"));
+  ASSERT_EQ(ai.components.size(), 1u);
+  EXPECT_EQ(ai.components[0].id, "g");
+}
+
 TEST(ReadSvg, SkipsWhatIsHiddenEvenWhenAGroupOrLayerHidesIt) {
   const Document doc = good(mm_drawing(R"(
     <g style="display:none"><g><circle id="hidden1" r="3"/></g></g>
@@ -293,6 +310,36 @@ TEST(ReadSvg, NamesTheStrokesOfAGroupWithNoRoles) {
   EXPECT_TRUE(says(only(mm_drawing(R"(<path id="loose" d="M0 0 L 1 1"/>)")), "the open stroke 'loose'"));
 }
 
+// Review finding 9: the subpaths of a compound path (Path > Combine) share one element.
+TEST(ReadSvg, NamesTheSubpathsOfACompoundPath) {
+  const Problem lone = only(mm_drawing(R"(<path d="M 0 0 l 10 0 z l 0 10 l -10 0 z"/>)"));
+  EXPECT_TRUE(says(lone, "more than one stroke has no role: subpaths 1 and 2 of the <path> at line 2, a compound "
+                         "path that Inkscape's Path > Break Apart splits (give each")) << lone.message;
+  const Problem axis = only(mm_drawing(R"(<g id="p" data-orchid-kind="petal">
+      <path data-orchid-stroke="axis" d="M0 0 L0 9 M 1 0 L 1 9"/><path data-orchid-stroke="left" d="M0 0 L-3 5 L0 9"/>
+      <path data-orchid-stroke="right" d="M0 0 L3 5 L0 9"/></g>)"));
+  EXPECT_TRUE(says(axis, "two strokes are the axis: subpaths 1 and 2 of the <path> at line 3, a compound path"))
+      << axis.message;
+  const Problem three = only(mm_drawing(R"(<g id="g" data-orchid-kind="petal"><path id="c" d="M0 0 L 1 1 M 2 2 L 3 3 M 4 4 L 5 5"/></g>)"));
+  EXPECT_TRUE(says(three, "subpaths 1 and 2 of 'c'")) << three.message;
+}
+
+// Review findings 4 and 8: a shape's own attributes are named, not the path data it
+// stands for, and a radius that is not a number is one error, not also "negative".
+TEST(ReadSvg, NamesTheShapesAttributesWhenTheyOverflowOrAreNotNumbers) {
+  const Problem rect = only(mm_drawing(R"(<rect x="1e308" y="0" width="1e308" height="10"/>)"));
+  EXPECT_EQ(rect.message, "x + width is past the largest number (1e+308 and 1e+308)");
+  EXPECT_EQ(rect.column, 2u);
+  EXPECT_EQ(only(mm_drawing(R"(<circle cx="1" cy="-1e308" r="1e308"/>)")).message,
+            "cy + r is past the largest number (-1e+308 and 1e+308)");
+  EXPECT_EQ(only(mm_drawing(R"(<ellipse cx="1e308" rx="1e308" ry="1"/>)")).message,
+            "cx + rx is past the largest number (1e+308 and 1e+308)");
+  const Problem nan = only(mm_drawing(R"(<rect width="10" height="10" rx="nan"/>)"));
+  EXPECT_TRUE(says(nan, "in 'rx': expected a number")) << nan.message;
+  EXPECT_EQ(only(mm_drawing(R"(<rect width="10" height="-1"/>)")).message, "in 'height': a negative size");
+  EXPECT_EQ(only(mm_drawing(R"(<circle r="10%"/>)")).message, "in 'r': percentages, em and ex have no size here");
+}
+
 TEST(ReadSvg, RefusesTwoOutlinesAndAThreeStrokePartMissingARole) {
   const Problem two = only(mm_drawing(R"(<g id="g" data-orchid-kind="cutout">
       <circle id="a" r="1" data-orchid-stroke="outline"/><circle id="b" r="2"/></g>)"));
@@ -365,8 +412,8 @@ TEST(ReadSvg, ReadsMetadataOperationsWrittenWithReferencesAsInkscapeSavesText) {
                                      "&quot;c&quot;, &quot;yaw&quot;: &quot;x&quot;}}]}</metadata>");
   const Problem p = only(bad);
   EXPECT_EQ(p.line, 3u);
-  // The string "x" stands where its opening quote was decoded: at the end of its &quot;.
-  const std::size_t quote = bad.find("&quot;x&quot;") + 5;
+  // The string "x" is placed at the '&' of the &quot; that opens it.
+  const std::size_t quote = bad.find("&quot;x&quot;");
   EXPECT_EQ(p.column, quote - bad.rfind('\n', quote));
   EXPECT_TRUE(says(p, "\"yaw\" must be a number")) << p.message;
 }
@@ -386,11 +433,57 @@ TEST(ReadSvg, ReadsModifiersAsJsonInAnAttribute) {
   const Problem p = only(mm_drawing(petal));
   EXPECT_EQ(p.line, 3u);
   EXPECT_EQ(p.column, 107u);  // the X, a JSON syntax error placed in the SVG
+  EXPECT_EQ(p.component, "p");  // named like the reader's own problems (review finding 5)
   EXPECT_TRUE(says(only(mm_drawing(R"(<circle r="1" data-orchid-modifiers='[{"along": [[0, 0], [1, 1]]}]'/>)")),
                    "\"modifiers\" warp three-stroke parts only"));
 }
 
+// Review finding 10: the modifiers were read with the default limits, not the reader's.
+TEST(ReadSvg, ReadsModifiersWithinTheReadersLimits) {
+  const std::string petal = mm_drawing(R"(<g id="p" data-orchid-kind="petal"
+      data-orchid-modifiers='[{"along": [[0, 0], [0.3, 1], [0.6, 1], [1, 0]]}]'>
+      <path data-orchid-stroke="axis" d="M0 0 L0 9"/><path data-orchid-stroke="left" d="M0 0 L-3 5 L0 9"/>
+      <path data-orchid-stroke="right" d="M0 0 L3 5 L0 9"/></g>)");
+  good(petal);
+  ReadLimits limits;
+  limits.max_stroke_points = 3;
+  Problems problems;
+  EXPECT_FALSE(read_document(SourceFile("d.svg", petal), problems, limits));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems.list()[0].message, "\"along\" has 4 points, more than the limit of 3");
+}
+
 // --- hostile input ---
+
+// Review finding 2: pugixml does not check these well-formedness constraints of XML 1.0,
+// and libxml2 (so Inkscape) refuses each.
+TEST(ReadSvg, RefusesARepeatedAttributeAtItsSecondName) {
+  const std::string svg = mm_drawing(R"(<path d="M0 0 L 10 0 L 10 10 Z" d="M 1 1"/>)");
+  const Problem p = only(svg);
+  EXPECT_EQ(p.line, 2u);
+  EXPECT_EQ(p.column, svg.find("d=\"M 1") - svg.find('\n'));
+  EXPECT_EQ(p.message, "malformed XML: the attribute 'd' is given twice in one tag");
+  std::string many = "<g";  // found in linear time among many
+  for (int i = 0; i < 100000; ++i) many += " a" + std::to_string(i) + "=\"1\"";
+  EXPECT_TRUE(says(only(mm_drawing(many + " a99999=\"2\"/>")), "'a99999' is given twice"));
+}
+
+TEST(ReadSvg, RefusesAnElementOrTextAfterTheRoot) {
+  const std::string svg = mm_drawing("<circle id=\"c\" r=\"1\"/>") + "<extra/>\n";
+  const Problem p = only(svg);
+  EXPECT_EQ(p.line, 4u);
+  EXPECT_TRUE(says(p, "malformed XML: an element after the root element's end")) << p.message;
+  EXPECT_TRUE(says(only(mm_drawing("<circle id=\"c\" r=\"1\"/>") + "words\n"), "malformed XML: text after the root"));
+  good(mm_drawing("<circle id=\"c\" r=\"1\"/>") + "<!-- a comment --><?pi x?>\n");  // Misc is allowed
+}
+
+TEST(ReadSvg, RefusesANulByteWithItsPlace) {
+  const std::string svg = mm_drawing("<circle id=\"c\" r=\"1\"/>") + std::string(1, '\0');
+  const Problem p = only(svg);
+  EXPECT_EQ(p.line, 4u);
+  EXPECT_EQ(p.column, 1u);
+  EXPECT_EQ(p.message, "malformed XML: a NUL byte (character 0, which XML does not allow)");
+}
 
 TEST(ReadSvg, EntitiesStayInertBillionLaughsAndExternalFiles) {
   std::string laughs = "<?xml version=\"1.0\"?>\n<!DOCTYPE svg [\n<!ENTITY lol \"lol\">\n";
