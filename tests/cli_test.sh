@@ -235,6 +235,9 @@ expect_exit "a bad path in an SVG is bad data" 65 "$orchidc" build "$svg/bad-pat
 grep -qF "bad-path.svg:3:30: error: component 'leaf': in 'd': path command 'X' is not an SVG command" "$tmp/err" &&
   ok "the bad path command is placed at FILE:LINE:COL" || bad "bad path message: $(cat "$tmp/err")"
 [ ! -e "$tmp/bad-svg.glb" ] && ok "a bad SVG leaves no output" || bad "a bad SVG left an output"
+# Hand-drawn strokes overshoot a joint as often as they fall short: ends 0.3 mm past each
+# other are cut at their crossing, as 0.3 mm gaps are closed (the reviewer's lens).
+expect_exit "an outline whose strokes overshoot at the joints builds" 0 "$orchidc" build "$svg/overshoot.svg" -o "$tmp/overshoot.glb"
 for f in malformed:4:3 zero-viewbox:1:77 two-outlines:4:6 no-roles:4:6 not-finite:2:31; do
   expect_exit "check refuses ${f%%:*}.svg" 65 "$orchidc" check "$svg/${f%%:*}.svg"
   grep -q "^.*${f%%:*}.svg:${f#*:}: error: " "$tmp/err" && ok "${f%%:*}.svg is refused at ${f#*:}" || bad "${f%%:*}.svg: $(cat "$tmp/err")"

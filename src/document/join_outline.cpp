@@ -2,10 +2,14 @@
 // sculpture paper's study (section 8) drew an outline in more than one stroke. Each
 // stroke end is paired with the one other end within the tolerance; the pairs must
 // chain every stroke into one loop, walked from the first stroke in its drawn direction.
+// Ends that pass each other at a joint are cut where they cross (an overshoot is as
+// common as a gap in strokes drawn by hand, the paper's section 3).
 #include "document/join_outline.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -97,15 +101,116 @@ bool pair_ends(const std::vector<Stroke>& pieces, double tolerance, std::vector<
   return true;
 }
 
-// Appends a stroke's points to `out`, backward or as drawn; a first point on the last
-// one appended (a joint drawn exactly) is left out.
-void append_stroke(const Stroke& s, bool backward, double same, Stroke& out) {
+// A copy of a stroke, backward or as drawn.
+Stroke oriented(const Stroke& s, bool backward) {
+  Stroke out;
+  out.offset = s.offset;
   const std::size_t n = s.points.size();
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = backward ? n - 1 - k : k;
-    if (k == 0 && !out.points.empty() && distance(out.points.back(), s.points[i]) <= same) continue;
     out.points.push_back(s.points[i]);
     out.point_offsets.push_back(point_offset(s, i));
+  }
+  return out;
+}
+
+// Where segment ab meets segment cd: the fraction along ab, or nullopt (parallel ones too).
+std::optional<double> segments_meet(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const Vec2 r = b - a, s = d - c;
+  const double denom = cross(r, s);
+  if (denom == 0) return std::nullopt;
+  const double t = cross(c - a, s) / denom, u = cross(c - a, r) / denom;
+  if (!(t >= 0 && t <= 1 && u >= 0 && u <= 1)) return std::nullopt;
+  return t;
+}
+
+// How many segments at a stroke's end are searched for an overshoot: those with a point
+// within `tolerance` of the end, at most half the stroke's (its other end has its own
+// joint) and at most kMaxJointSegments (a stroke scribbled in place cannot make it slow).
+constexpr std::size_t kMaxJointSegments = 256;
+std::size_t joint_segments(const std::vector<Vec2>& points, bool at_end, double tolerance) {
+  const std::size_t n = points.size(), limit = std::min(n / 2, kMaxJointSegments);
+  const Vec2 end = at_end ? points.back() : points.front();
+  std::size_t k = 0;
+  while (k < limit && distance(at_end ? points[n - 1 - k] : points[k], end) <= tolerance) ++k;
+  return std::max<std::size_t>(k, 1);
+}
+
+// Where ends pass each other at a joint: segment `from_end` counted back from a's end
+// (points na-2-i to na-1-i) crosses segment `from_start` of b's (points j to j+1) at `at`.
+struct Overshoot {
+  std::size_t from_end = 0, from_start = 0;
+  Vec2 at;
+};
+
+// Ends that pass each other at a joint (pen strokes overshoot as often as they fall
+// short): the crossing of a segment near the end of `a` with one near the start of `b`
+// nearest the joint (fewest segments cut). A joint drawn exactly has none. When `a` and
+// `b` are one stroke closing by itself, its segments must be apart.
+std::optional<Overshoot> find_overshoot(const Stroke& a, const Stroke& b, bool one_stroke, double tolerance,
+                                        double same) {
+  if (distance(a.points.back(), b.points.front()) <= same) return std::nullopt;
+  const std::size_t na = a.points.size(), ka = joint_segments(a.points, true, tolerance);
+  const std::size_t kb = joint_segments(b.points, false, tolerance);
+  for (std::size_t sum = 0; sum + 1 < ka + kb; ++sum)
+    for (std::size_t i = 0; i <= sum && i < ka; ++i) {
+      const std::size_t j = sum - i;
+      if (j >= kb || (one_stroke && j + 2 >= na - 1 - i)) continue;
+      const Vec2 a0 = a.points[na - 2 - i], a1 = a.points[na - 1 - i];
+      if (const auto t = segments_meet(a0, a1, b.points[j], b.points[j + 1])) return Overshoot{i, j, lerp(a0, a1, *t)};
+    }
+  return std::nullopt;
+}
+
+// Cuts a's overshoot: it ends at the crossing (with its segment's first point's offset).
+void cut_end(Stroke& a, const Overshoot& o, double same) {
+  const std::size_t keep = a.points.size() - 1 - o.from_end;
+  a.points.resize(keep);
+  a.point_offsets.resize(keep);
+  if (distance(a.points.back(), o.at) <= same) return;  // crossed at a drawn point
+  a.points.push_back(o.at);
+  a.point_offsets.push_back(a.point_offsets.back());
+}
+
+// Cuts b's overshoot: it starts at the crossing (with its segment's first point's offset).
+void cut_start(Stroke& b, const Overshoot& o, double same) {
+  b.points.erase(b.points.begin(), b.points.begin() + static_cast<std::ptrdiff_t>(o.from_start + 1));
+  b.point_offsets.erase(b.point_offsets.begin(), b.point_offsets.begin() + static_cast<std::ptrdiff_t>(o.from_start));
+  if (distance(b.points.front(), o.at) <= same) {  // crossed at a drawn point
+    b.point_offsets.erase(b.point_offsets.begin());
+    return;
+  }
+  b.points.insert(b.points.begin(), o.at);
+}
+
+// The joints' overshoots cut, joint k being loop[k]'s end and loop[k+1]'s start. Each
+// search keeps to its half of each stroke, so one joint's cut leaves the other's
+// segments in place; a stroke closing by itself is cut at both ends at once.
+void cut_overshoots(std::vector<Stroke>& loop, double tolerance, double same) {
+  if (loop.size() == 1) {
+    if (const auto o = find_overshoot(loop[0], loop[0], true, tolerance, same)) {
+      cut_end(loop[0], *o, same);
+      cut_start(loop[0], *o, same);
+    }
+    return;
+  }
+  for (std::size_t k = 0; k < loop.size(); ++k) {
+    Stroke& a = loop[k];
+    Stroke& b = loop[(k + 1) % loop.size()];
+    if (const auto o = find_overshoot(a, b, false, tolerance, same)) {
+      cut_end(a, *o, same);
+      cut_start(b, *o, same);
+    }
+  }
+}
+
+// Appends a stroke's points to `out`; a first point on the last one appended (a joint
+// drawn exactly, or cut at an overshoot) is left out.
+void append_stroke(const Stroke& s, double same, Stroke& out) {
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    if (i == 0 && !out.points.empty() && distance(out.points.back(), s.points[i]) <= same) continue;
+    out.points.push_back(s.points[i]);
+    out.point_offsets.push_back(s.point_offsets[i]);
   }
 }
 
@@ -128,11 +233,12 @@ bool join_outline(const std::vector<Stroke>& pieces, Stroke& out, JoinProblem& p
   // Walk the loop from stroke 1 as drawn: leave each stroke by its other end, enter the
   // stroke whose end is paired with it.
   std::vector<bool> visited(pieces.size(), false);
+  std::vector<Stroke> loop;
   out.offset = pieces.front().offset;
   std::size_t entry = 0;
   while (!visited[entry / 2]) {
     visited[entry / 2] = true;
-    append_stroke(pieces[entry / 2], entry % 2 == 1, same, out);
+    loop.push_back(oriented(pieces[entry / 2], entry % 2 == 1));
     entry = partner[entry ^ 1];
   }
   for (std::size_t i = 0; i < pieces.size(); ++i)
@@ -140,6 +246,8 @@ bool join_outline(const std::vector<Stroke>& pieces, Stroke& out, JoinProblem& p
       return fail(problem, pieces[i].offset,
                   stroke_name(i) + " of the outline is not on the loop that " + stroke_name(0) +
                       " closes: the strokes make separate loops, and an outline is one");
+  cut_overshoots(loop, tolerance, same);
+  for (const Stroke& s : loop) append_stroke(s, same, out);
   if (out.points.size() > 1 && distance(out.points.back(), out.points.front()) <= same) {
     out.points.pop_back();
     out.point_offsets.pop_back();

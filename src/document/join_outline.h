@@ -17,7 +17,9 @@ struct JoinProblem {
 };
 
 // Joins `pieces` into one closed stroke (the closing point not repeated), keeping each
-// point's source offset. Returns false with `problem` set when the pieces do not form
+// point's source offset (a joint cut at an overshoot takes its segment's first point's).
+// Ends within the tolerance whose last segments cross are cut at the crossing, so an
+// overshoot at a joint joins like a gap. Returns false with `problem` set when the pieces do not form
 // one closed loop.
 bool join_outline(const std::vector<Stroke>& pieces, Stroke& out, JoinProblem& problem);
 

@@ -61,6 +61,47 @@ TEST(JoinOutline, ClosesGapsUpToTheToleranceWithAChord) {
   EXPECT_EQ(out.points.size(), 6u);  // both points of each gap kept: the chord joins them
 }
 
+TEST(JoinOutline, CutsEndsThatOvershootEachOtherAtTheirCrossing) {
+  // The square's bottom-and-right and top-and-left, each end 0.1 past the other stroke
+  // (hand-drawn strokes overshoot a joint as often as they fall short of it). Joined
+  // end to end they would cross themselves at (10,10) and (0,0).
+  std::vector<Stroke> pieces = {stroke({{-0.1, 0}, {10, 0}, {10, 10.1}}, 100),
+                                stroke({{10.1, 10}, {0, 10}, {0, -0.1}}, 200)};
+  ASSERT_LT(distance(pieces[0].points.back(), pieces[1].points.front()), outline_join_tolerance(std::sqrt(2 * 10.2 * 10.2)));
+  Stroke out;
+  JoinProblem problem;
+  ASSERT_TRUE(join_outline(pieces, out, problem)) << problem.message;
+  ASSERT_EQ(out.points.size(), 4u);
+  const std::vector<Vec2> want = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_NEAR(out.points[i].x, want[i].x, 1e-12) << i;
+    EXPECT_NEAR(out.points[i].y, want[i].y, 1e-12) << i;
+  }
+  // Each kept point keeps its source; a crossing takes its segment's first point's.
+  EXPECT_EQ(out.point_offsets, (std::vector<std::size_t>{100, 101, 101, 201}));
+}
+
+TEST(JoinOutline, CutsASingleStrokeWhoseEndsOvershoot) {
+  Stroke out;
+  JoinProblem problem;
+  // Drawn from just left of the corner (0,0) round to just below it.
+  ASSERT_TRUE(join_outline({stroke({{-0.1, 0}, {10, 0}, {10, 10}, {0, 10}, {0, -0.1}}, 10)}, out, problem))
+      << problem.message;
+  ASSERT_EQ(out.points.size(), 4u);
+  EXPECT_NEAR(out.points[0].x, 0.0, 1e-12);
+  EXPECT_NEAR(out.points[0].y, 0.0, 1e-12);
+  EXPECT_EQ(out.points[1], (Vec2{10, 0}));
+  EXPECT_EQ(out.point_offsets, (std::vector<std::size_t>{10, 11, 12, 13}));
+}
+
+TEST(JoinOutline, LeavesStrokesThatDoNotCrossAsTheyAre) {
+  // Gaps and exact joints: nothing is cut.
+  Stroke out;
+  JoinProblem problem;
+  ASSERT_TRUE(join_outline(square_pieces(), out, problem));
+  EXPECT_EQ(out.points.size(), 4u);
+}
+
 TEST(JoinOutline, RefusesAGapPastTheToleranceAtTheDanglingEnd) {
   const double gap = 1.1 * outline_join_tolerance(std::sqrt(200.0));
   std::vector<Stroke> pieces = {stroke({{0, 0}, {10, 0}, {10, 10}}, 100), stroke({{10, 10}, {0, 10}, {0, gap}}, 200)};

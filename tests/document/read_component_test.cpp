@@ -194,6 +194,20 @@ TEST(ReadComponent, JoinsAnOutlineDrawnInSeveralStrokes) {
   EXPECT_EQ(c->outline.offset, 41u);  // the outline's array
 }
 
+TEST(ReadComponent, CutsStrokesThatOvershootAtTheirJoints) {
+  // The reviewer's lens: two arcs, each end 0.3 past the other (tolerance 0.82); joined
+  // end to end they crossed themselves near both joints.
+  JsonText t(R"({"id": "c", "kind": "cutout", "outline": [[[-20.2, -0.3], [-10, 7], [0, 10], [10, 7], [20.2, -0.3]],
+                                                          [[20.2, 0.3], [10, -7], [0, -10], [-10, -7], [-20.2, 0.3]]]})");
+  const auto c = read(t);
+  ASSERT_TRUE(c) << t.only_problem();
+  ASSERT_EQ(c->outline.points.size(), 8u);  // each stroke's end point cut off at its crossing
+  EXPECT_GT(c->outline.points[0].x, -20.2);
+  EXPECT_NEAR(c->outline.points[0].y, 0.0, 0.05);
+  EXPECT_NEAR(c->outline.points[4].y, 0.0, 0.05);
+  EXPECT_EQ(c->outline.points[1], (Vec2{-10, 7}));
+}
+
 TEST(ReadComponent, PlacesAnOutlineThatDoesNotJoinAtTheOffendingStroke) {
   EXPECT_EQ(
       only_problem(R"({"id": "c", "kind": "cutout", "outline": [[[4, 4], [0, 4], [0, 0]], [[0, 0], [4, 0], [4, 3]]]})"),
