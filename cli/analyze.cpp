@@ -15,7 +15,7 @@
 namespace orchid::cli {
 int run_analyze(const AnalyzeArgs& args) {
   for (const std::string& out : args.outputs)
-    if (!ends_with(out, ".json") && !ends_with(out, ".svg") && out != "-") {
+    if (!has_extension(out, ".json") && !has_extension(out, ".svg") && out != "-") {
       std::fprintf(stderr, "orchidc analyze: error: write .json, .svg, or - for JSON on standard output, not %s\n",
                    quoted_input(out, '\'', kQuotedPathChars).c_str());
       return kUsage;
@@ -29,7 +29,7 @@ int run_analyze(const AnalyzeArgs& args) {
   OutputSet files;
   std::string to_stdout;
   for (const std::string& out : args.outputs) {
-    const std::string bytes = ends_with(out, ".svg") ? write_analysis_svg(*flower) : write_analysis_json(*flower);
+    const std::string bytes = has_extension(out, ".svg") ? write_analysis_svg(*flower) : write_analysis_json(*flower);
     if (out == "-") to_stdout = bytes;
     else if (!files.stage(out, bytes, problems)) return report(problems);
   }

@@ -23,10 +23,10 @@ enum class Format { Gltf, Glb, Pov, Png, Stdout };
 
 std::optional<Format> format_of(const std::string& out) {
   if (out == "-") return Format::Stdout;
-  if (ends_with(out, ".gltf")) return Format::Gltf;
-  if (ends_with(out, ".glb")) return Format::Glb;
-  if (ends_with(out, ".pov")) return Format::Pov;
-  if (ends_with(out, ".png")) return Format::Png;
+  if (has_extension(out, ".gltf")) return Format::Gltf;
+  if (has_extension(out, ".glb")) return Format::Glb;
+  if (has_extension(out, ".pov")) return Format::Pov;
+  if (has_extension(out, ".png")) return Format::Png;
   return std::nullopt;
 }
 

@@ -24,8 +24,8 @@ namespace {
 enum class Kind { Mesh, Image, Unknown };
 
 Kind kind_of(const std::string& path) {
-  if (ends_with(path, ".gltf") || ends_with(path, ".glb")) return Kind::Mesh;
-  if (ends_with(path, ".png") || ends_with(path, ".PNG")) return Kind::Image;
+  if (has_extension(path, ".gltf") || has_extension(path, ".glb")) return Kind::Mesh;
+  if (has_extension(path, ".png")) return Kind::Image;
   return Kind::Unknown;
 }
 

@@ -20,8 +20,8 @@
 namespace orchid::cli {
 
 int run_convert(const ConvertArgs& args) {
-  const bool svg = ends_with(args.output, ".svg");
-  if (!svg && !ends_with(args.output, ".json")) {
+  const bool svg = has_extension(args.output, ".svg");
+  if (!svg && !has_extension(args.output, ".json")) {
     std::fprintf(stderr,
                  "orchidc convert: error: write .json (an orchid/1 document) or .svg (an Inkscape drawing), not %s\n",
                  quoted_input(args.output, '\'', kQuotedPathChars).c_str());

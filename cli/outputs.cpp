@@ -1,5 +1,6 @@
 #include "outputs.h"
 
+#include <cctype>
 #include <cstdio>
 
 #include "report.h"
@@ -7,9 +8,14 @@
 
 namespace orchid::cli {
 
-bool ends_with(const std::string& s, const char* suffix) {
-  const std::size_t n = std::char_traits<char>::length(suffix);
-  return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
+bool has_extension(const std::string& path, const char* extension) {
+  const std::size_t n = std::char_traits<char>::length(extension);
+  if (path.size() < n) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const unsigned char c = static_cast<unsigned char>(path[path.size() - n + i]);
+    if (std::tolower(c) != std::tolower(static_cast<unsigned char>(extension[i]))) return false;
+  }
+  return true;
 }
 
 int finish_outputs(OutputSet& files, const std::string& to_stdout, Problems& problems, const char* command) {

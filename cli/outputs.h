@@ -8,7 +8,9 @@
 
 namespace orchid::cli {
 
-bool ends_with(const std::string& s, const char* suffix);
+// Whether `path` ends in `extension` (".svg"), in any case: "DRAWING.SVG" is an SVG, as
+// the file managers of Windows and macOS, whose names ignore case, save it.
+bool has_extension(const std::string& path, const char* extension);
 
 // Renames the staged outputs into place, then writes `to_stdout` (for an output "-").
 // Returns the exit code: 0, or that of what went wrong, with the problems printed.

@@ -53,7 +53,7 @@ int run_render(const RenderArgs& args) {
     return kUsage;
   }
   pov.quality = *quality;
-  if (!args.scene.empty() && (args.scene == args.output || !ends_with(args.scene, ".pov"))) {
+  if (!args.scene.empty() && (args.scene == args.output || !has_extension(args.scene, ".pov"))) {
     std::fprintf(stderr, "orchidc render: error: --scene must be a .pov file other than the output, not %s\n",
                  quoted_input(args.scene, '\'', kQuotedPathChars).c_str());
     return kUsage;
@@ -62,7 +62,7 @@ int run_render(const RenderArgs& args) {
     std::fprintf(stderr, "orchidc render: error: --timeout must be a positive number of seconds\n");
     return kUsage;
   }
-  if (!ends_with(args.output, ".png")) {
+  if (!has_extension(args.output, ".png")) {
     std::fprintf(stderr, "orchidc render: error: the output must be a .png file, not %s\n", quoted_input(args.output, '\'', kQuotedPathChars).c_str());
     return kUsage;
   }

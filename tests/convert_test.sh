@@ -52,6 +52,14 @@ expect_exit "an output that is the input is refused" 64 "$orchidc" convert "$tmp
 cmp -s "$doc" "$tmp/self.json" && ok "the input is untouched" || bad "the input was changed"
 expect_exit "an output of another format is a usage error" 64 "$orchidc" convert "$doc" -o "$tmp/a.txt"
 grep -q "write .json" "$tmp/err" && ok "it says which formats it writes" || bad "no formats named: $(cat "$tmp/err")"
+# Extensions in any case (Windows and macOS names ignore it), in convert as in build.
+expect_exit "convert writes .SVG" 0 "$orchidc" convert "$doc" -o "$tmp/UPPER.SVG"
+cmp -s "$tmp/a.svg" "$tmp/UPPER.SVG" && ok ".SVG is the same SVG as .svg" || bad ".SVG wrote something else"
+expect_exit "convert writes .Json" 0 "$orchidc" convert "$tmp/UPPER.SVG" -o "$tmp/UPPER.Json"
+head -c 1 "$tmp/UPPER.Json" | grep -q "{" && ok ".Json is JSON" || bad ".Json is not JSON"
+expect_exit "build writes .GLB and .GLTF" 0 "$orchidc" build "$doc" -o "$tmp/UPPER.GLB" -o "$tmp/UPPER.GLTF"
+[ "$(head -c 4 "$tmp/UPPER.GLB")" = glTF ] && head -c 1 "$tmp/UPPER.GLTF" | grep -q "{" &&
+  ok ".GLB is binary glTF and .GLTF text" || bad ".GLB or .GLTF is not what its extension says"
 echo old >"$tmp/keep.svg"
 expect_exit "bad data is a data error" 65 "$orchidc" convert "$root/tests/data/bad/unknown-keys-and-kinds.json" -o "$tmp/keep.svg"
 [ "$(cat "$tmp/keep.svg")" = old ] && ok "a failed conversion leaves the old output untouched" || bad "a failed conversion clobbered the output"
