@@ -15,11 +15,17 @@ struct Affine {
   Vec2 apply(Vec2 p) const { return {a * p.x + c * p.y + e, b * p.x + d * p.y + f}; }
   // The linear part only: how a difference vector maps.
   Vec2 apply_vector(Vec2 v) const { return {a * v.x + c * v.y, b * v.x + d * v.y}; }
-  // The largest stretch of any direction (the larger singular value).
+  // The largest stretch of any direction (the larger singular value). Computed on the
+  // entries divided by the largest, so that entries past 1e77 (whose squares' squares
+  // overflow) or under 1e-77 give their stretch, not inf or 0; infinite when it is past
+  // the doubles.
   double max_scale() const {
-    const double s1 = a * a + b * b + c * c + d * d;
-    const double det = a * d - b * c;
-    return std::sqrt((s1 + std::sqrt(std::fmax(0.0, s1 * s1 - 4 * det * det))) / 2);
+    const double m = std::fmax(std::fmax(std::fabs(a), std::fabs(b)), std::fmax(std::fabs(c), std::fabs(d)));
+    if (!(m > 0) || !std::isfinite(m)) return m;
+    const double p = a / m, q = b / m, r = c / m, s = d / m;
+    const double s1 = p * p + q * q + r * r + s * s;
+    const double det = p * s - q * r;
+    return m * std::sqrt((s1 + std::sqrt(std::fmax(0.0, s1 * s1 - 4 * det * det))) / 2);
   }
   // This map after `inner`: (this * inner)(p) = this(inner(p)).
   friend Affine operator*(const Affine& outer, const Affine& inner) {

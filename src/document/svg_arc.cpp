@@ -1,7 +1,8 @@
 // Endpoint to centre parameterization of an elliptical arc: SVG 1.1 appendix F.6.5
 // (steps 1 to 4) with the out-of-range radii correction of F.6.6. Written in ratios
-// (x1'/rx, y1'/ry) rather than products (rx^2 ry^2) so that radii up to the largest
-// finite double neither overflow nor lose the chord.
+// (x1'/rx, y1'/ry) rather than products (rx^2 ry^2), and their length by hypot rather
+// than squared, so that radii from the smallest to the largest finite double neither
+// overflow nor lose the chord.
 #include "document/svg_arc.h"
 
 #include <cmath>
@@ -28,25 +29,33 @@ std::optional<SvgArcCentre> svg_arc_centre(const SvgArcEndpoints& arc) {
   // F.6.5.1: the midpoint difference in the ellipse's own axes.
   const double hx = (arc.from.x - arc.to.x) / 2, hy = (arc.from.y - arc.to.y) / 2;
   const double x1 = phi.cos * hx + phi.sin * hy, y1 = -phi.sin * hx + phi.cos * hy;
-  // F.6.6.2: Lambda > 1 means the radii cannot reach; F.6.6.3 scales them by sqrt(Lambda).
-  double ux = x1 / out.rx, uy = y1 / out.ry;
-  const double lambda = ux * ux + uy * uy;
-  if (!(lambda > 0) || !std::isfinite(lambda)) return std::nullopt;
-  double coef = 0;  // F.6.5.2's square root, in ratios: sqrt((1 - Lambda) / Lambda)
-  if (lambda > 1) {
-    const double s = std::sqrt(lambda);
-    out.rx *= s;
-    out.ry *= s;
-    ux /= s;
-    uy /= s;
+  // F.6.6.2: Lambda = |(x1'/rx, y1'/ry)|^2 > 1 means the radii cannot reach. Its root is
+  // taken by hypot, not by squaring: ratios past 1e154 (tiny radii) or under 1e-154 (huge
+  // ones) would overflow or vanish squared; a ratio that overflows is still "past 1".
+  const double h = std::hypot(x1 / out.rx, y1 / out.ry);
+  if (!(h > 0)) return std::nullopt;
+  double ux = 0, uy = 0, ccx = 0, ccy = 0;
+  if (h > 1) {
+    // F.6.6.3 scales the radii by h = sqrt(Lambda): rx h = hypot(x1', y1' rx / ry), which
+    // does not overflow where x1'/rx did; the centre is then the chord's midpoint.
+    const double rx = out.rx, ry = out.ry;
+    out.rx = std::hypot(x1, y1 * (rx / ry));
+    out.ry = std::hypot(x1 * (ry / rx), y1);
+    ux = x1 / out.rx;
+    uy = y1 / out.ry;
   } else {
-    coef = std::sqrt((1 - lambda) / lambda);
-    if (arc.large_arc == arc.sweep) coef = -coef;
+    // F.6.5.2's centre in the ellipse's axes, cx' = coef rx y1'/ry and cy' = -coef ry x1'/rx
+    // with coef = sqrt((1 - Lambda) / Lambda), in unit-circle terms (ccx, ccy) =
+    // coef (uy, -ux); coef u is written sqrt(1 - Lambda) (u / h) so that a tiny h (radii
+    // that dwarf the chord) gives a unit vector, not an overflow.
+    ux = x1 / out.rx;
+    uy = y1 / out.ry;
+    const double root = std::sqrt((1 - h) * (1 + h)) * (arc.large_arc == arc.sweep ? -1 : 1);
+    ccx = root * (uy / h);
+    ccy = -root * (ux / h);
   }
-  if (!std::isfinite(out.rx) || !std::isfinite(out.ry) || !std::isfinite(coef)) return std::nullopt;
-  // F.6.5.2: the centre in the ellipse's axes, cx' = coef rx y1'/ry, cy' = -coef ry x1'/rx,
-  // in unit-circle terms (ccx, ccy) = coef (uy, -ux).
-  const double ccx = coef * uy, ccy = -coef * ux;
+  if (!std::isfinite(out.rx) || !std::isfinite(out.ry) || !std::isfinite(ccx) || !std::isfinite(ccy))
+    return std::nullopt;
   // F.6.5.3: back to user space, about the chord's midpoint.
   const double cx = out.rx * ccx, cy = out.ry * ccy;
   const double mx = (arc.from.x + arc.to.x) / 2, my = (arc.from.y + arc.to.y) / 2;

@@ -155,6 +155,8 @@ bool SvgFlattener::arc_to(const SvgArcEndpoints& arc, std::size_t offset) {
   // L: the unit circle onto the canvas ellipse.
   const Affine unit{e.cos_phi * e.rx, e.sin_phi * e.rx, -e.sin_phi * e.ry, e.cos_phi * e.ry, 0, 0};
   const double stretch = (to_canvas_ * unit).max_scale();
+  // An ellipse stretched past the doubles has points past them too: refused as they are.
+  if (!std::isfinite(stretch)) return svg_fail(error_, offset, "the path's coordinates are too large for the canvas");
   const double far = magnitude(to_canvas_.apply(e.centre)) + stretch;
   const double ratio = std::clamp(std::fmax(tolerance_, kPrecision * far) / stretch, kRelativeTolerance, 2.0);
   const double step = 2 * std::acos(1 - (std::isfinite(ratio) ? ratio : 2.0));

@@ -57,6 +57,34 @@ TEST(SvgArcCentre, TheEllipsesTurnIsInDegreesAndEndsMeet) {
   EXPECT_NEAR(end.y, 0, 1e-12);
 }
 
+TEST(SvgArcCentre, RadiiTooSmallToSquareAreScaledToReachToo) {
+  // x1'/rx = 5e160 squares past the doubles; F.6.6 still makes a semicircle of radius 5.
+  const auto a = svg_arc_centre({{0, 0}, {10, 0}, 1e-160, 1e-160, 0, false, true});
+  ASSERT_TRUE(a);
+  EXPECT_NEAR(a->rx, 5, 1e-12);
+  EXPECT_NEAR(a->ry, 5, 1e-12);
+  EXPECT_NEAR(a->centre.x, 5, 1e-12);
+  EXPECT_NEAR(a->centre.y, 0, 1e-12);
+  EXPECT_NEAR(std::fabs(a->dtheta), M_PI, 1e-12);
+  // Unequal ones keep their proportion, even under the smallest normal double.
+  const auto b = svg_arc_centre({{0, 0}, {0, 10}, 1e-310, 2e-310, 0, false, true});
+  ASSERT_TRUE(b);
+  EXPECT_NEAR(b->rx, 2.5, 1e-9);
+  EXPECT_NEAR(b->ry, 5, 1e-9);
+}
+
+TEST(SvgArcCentre, RadiiThatDwarfTheChordPutTheLargeArcsCentreFarOff) {
+  // The large arc of a circle of radius 1e160 through (0,0) and (10,0): its centre is
+  // 1e160 off the chord, not a straight line (ratios 1e-160 vanish squared).
+  const auto a = svg_arc_centre({{0, 0}, {10, 0}, 1e160, 1e160, 0, true, true});
+  ASSERT_TRUE(a);
+  EXPECT_NEAR(a->centre.x, 5, 1e-6);
+  EXPECT_NEAR(std::fabs(a->centre.y) / 1e160, 1, 1e-12);
+  EXPECT_NEAR(std::fabs(a->dtheta), 2 * M_PI, 1e-12);
+  const Vec2 end = a->at(a->theta1 + a->dtheta);
+  EXPECT_NEAR(end.x / 1e160, 0, 1e-12);  // relative: its ends are 10 apart on a circle 1e160 across
+}
+
 TEST(SvgArcCentre, DegenerateArcsHaveNoCentre) {
   EXPECT_FALSE(svg_arc_centre({{1, 1}, {1, 1}, 5, 5, 0, false, true}));  // F.6.2: omitted
   EXPECT_FALSE(svg_arc_centre({{0, 0}, {1, 1}, 0, 5, 0, false, true}));  // F.6.2: a line

@@ -285,6 +285,21 @@ TEST(SvgPath, ArcsTooShortForTheirChordHaveTheirRadiiScaledUp) {
   }
 }
 
+TEST(SvgPath, ArcsOfExtremeRadiiAreNeverAChord) {
+  // Radii 1e-160 (squared past the doubles) are scaled to a semicircle of radius 5.
+  const auto p = points_of("M 0 0 A 1e-160 1e-160 0 0 1 10 0");
+  EXPECT_GT(p.size(), 20u);
+  for (const Vec2& q : p) EXPECT_NEAR(distance(q, {5, 0}), 5, 1e-9);
+  // The large arcs of ellipses 1e80 or 1e160 across go out that far (and the canvas
+  // refuses points past 1e6 mm), as the one of 1e10 does, rather than becoming the chord.
+  for (const char* d : {"M 0 0 A 1e80 1 0 1 1 10 0", "M 0 0 A 1e160 1e160 0 1 1 10 0", "M 0 0 A 1e10 1 0 1 1 10 0"}) {
+    SCOPED_TRACE(d);
+    double far = 0;
+    for (const Vec2& q : points_of(d)) far = std::max(far, length(q));
+    EXPECT_GT(far, 1e9);
+  }
+}
+
 TEST(SvgPath, TheFlagsPickOneOfFourArcs) {
   // Radius 10 from (0, 0) to (10, 0): centres (5, +-8.66).
   const double h = std::sqrt(75.0);

@@ -93,5 +93,16 @@ TEST(SvgTransform, ErrorsNameTheTransformOrNumberAndItsOffset) {
   }
 }
 
+TEST(Affine, MaxScaleIsTheLargerSingularValueAtAnyMagnitude) {
+  EXPECT_DOUBLE_EQ((Affine{3, 0, 0, 2, 7, 7}).max_scale(), 3);
+  EXPECT_NEAR((Affine{1, 0, 1, 1, 0, 0}).max_scale(), (1 + std::sqrt(5.0)) / 2, 1e-15);  // a shear
+  // Entries whose squares' squares overflow (past 1e77) or vanish (under 1e-77).
+  EXPECT_DOUBLE_EQ((Affine{1e80, 0, 0, 1, 0, 0}).max_scale(), 1e80);
+  EXPECT_DOUBLE_EQ((Affine{0, 1e160, -1e160, 0, 0, 0}).max_scale(), 1e160);
+  EXPECT_DOUBLE_EQ((Affine{1e-160, 0, 0, 1e-200, 0, 0}).max_scale(), 1e-160);
+  EXPECT_EQ((Affine{0, 0, 0, 0, 1, 1}).max_scale(), 0);
+  EXPECT_TRUE(std::isinf((Affine{1.5e308, 0, 1.5e308, 0, 0, 0}).max_scale()));  // 2.1e308: past the doubles
+}
+
 }  // namespace
 }  // namespace orchid
