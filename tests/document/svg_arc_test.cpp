@@ -31,15 +31,18 @@ TEST(SvgArcCentre, QuarterCircleFlagsPickTheCentre) {
 }
 
 TEST(SvgArcCentre, RadiiTooSmallAreScaledToReach) {
-  const auto a = svg_arc_centre({{0, 0}, {10, 0}, 1, 2, 0, false, true});
-  ASSERT_TRUE(a);
-  // F.6.6: Lambda = 25 + 0 -> radii times 5: rx 5, ry 10, centred on the chord.
-  EXPECT_NEAR(a->rx, 5, 1e-12);
-  EXPECT_NEAR(a->ry, 10, 1e-12);
-  EXPECT_NEAR(a->centre.x, 5, 1e-12);
-  EXPECT_NEAR(a->centre.y, 0, 1e-12);
-  EXPECT_NEAR(std::fabs(a->dtheta), M_PI, 1e-12);
-  EXPECT_NEAR(a->at(a->theta1 + a->dtheta).x, 10, 1e-12);
+  // F.6.6: Lambda = 25 + 0 -> radii times 5: rx 5, ry 10, centred on the chord. Radii of
+  // 1e-160 too, though x1'/rx = 5e160 squares past the doubles.
+  for (const double r : {1.0, 1e-160}) {
+    const auto a = svg_arc_centre({{0, 0}, {10, 0}, r, 2 * r, 0, false, true});
+    ASSERT_TRUE(a) << r;
+    EXPECT_NEAR(a->rx, 5, 1e-12);
+    EXPECT_NEAR(a->ry, 10, 1e-12);
+    EXPECT_NEAR(a->centre.x, 5, 1e-12);
+    EXPECT_NEAR(a->centre.y, 0, 1e-12);
+    EXPECT_NEAR(std::fabs(a->dtheta), M_PI, 1e-12);
+    EXPECT_NEAR(a->at(a->theta1 + a->dtheta).x, 10, 1e-12);
+  }
 }
 
 TEST(SvgArcCentre, TheEllipsesTurnIsInDegreesAndEndsMeet) {
@@ -57,16 +60,7 @@ TEST(SvgArcCentre, TheEllipsesTurnIsInDegreesAndEndsMeet) {
   EXPECT_NEAR(end.y, 0, 1e-12);
 }
 
-TEST(SvgArcCentre, RadiiTooSmallToSquareAreScaledToReachToo) {
-  // x1'/rx = 5e160 squares past the doubles; F.6.6 still makes a semicircle of radius 5.
-  const auto a = svg_arc_centre({{0, 0}, {10, 0}, 1e-160, 1e-160, 0, false, true});
-  ASSERT_TRUE(a);
-  EXPECT_NEAR(a->rx, 5, 1e-12);
-  EXPECT_NEAR(a->ry, 5, 1e-12);
-  EXPECT_NEAR(a->centre.x, 5, 1e-12);
-  EXPECT_NEAR(a->centre.y, 0, 1e-12);
-  EXPECT_NEAR(std::fabs(a->dtheta), M_PI, 1e-12);
-  // Unequal ones keep their proportion, even under the smallest normal double.
+TEST(SvgArcCentre, RadiiUnderTheSmallestNormalDoubleKeepTheirProportion) {
   const auto b = svg_arc_centre({{0, 0}, {0, 10}, 1e-310, 2e-310, 0, false, true});
   ASSERT_TRUE(b);
   EXPECT_NEAR(b->rx, 2.5, 1e-9);
