@@ -36,6 +36,23 @@ while read -r svg; do
     ok "$s: converted back to SVG it builds the same glTF bytes" || bad "$s: converted back to SVG it builds another glTF"
 done < <(find "$root/samples" -name '*.svg' | sort)
 
+# Every document unit round-trips exactly: a sample in px (whose page the SVG states in px,
+# read back as its number, not through millimetres) and in cm, JSON -> SVG -> JSON, builds
+# the same glTF bytes as the JSON it came from.
+for u in px cm; do
+  python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); d["units"] = sys.argv[2]; json.dump(d, open(sys.argv[3], "w"))' \
+    "$root/samples/cattleya.json" "$u" "$tmp/cat-$u.json"
+  "$orchidc" convert "$tmp/cat-$u.json" -o "$tmp/cat-$u.svg" && "$orchidc" convert "$tmp/cat-$u.svg" -o "$tmp/cat-$u-back.json" &&
+    "$orchidc" build "$tmp/cat-$u.json" -o "$tmp/cat-$u.glb" && "$orchidc" build "$tmp/cat-$u-back.json" -o "$tmp/cat-$u-back.glb" &&
+    "$orchidc" build "$tmp/cat-$u.svg" -o "$tmp/cat-$u-svg.glb" &&
+    cmp -s "$tmp/cat-$u.glb" "$tmp/cat-$u-back.glb" && cmp -s "$tmp/cat-$u.glb" "$tmp/cat-$u-svg.glb" &&
+    ok "a $u document through SVG and back builds the same glTF bytes" || bad "a $u document through SVG and back builds another glTF"
+done
+# A viewBox alone is px: its centre, the head, is the viewBox's own number.
+printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">\n<circle cx="5" cy="5" r="3"/>\n</svg>\n' >"$tmp/vb.svg"
+"$orchidc" convert "$tmp/vb.svg" -o "$tmp/vb.json" && grep -q '"head": \[50, -50\]' "$tmp/vb.json" &&
+  ok "a viewBox-only drawing's head is exactly its centre" || bad "viewBox-only head: $(grep -o '"head": [^]]*' "$tmp/vb.json")"
+
 doc=$root/samples/phalaenopsis.json ops=$root/samples/phalaenopsis.ops.json
 expect_exit "--ops files are merged into the written document" 0 "$orchidc" convert "$doc" --ops "$ops" -o "$tmp/merged.json"
 n=$(python3 -c 'import json, sys; print(len(json.load(open(sys.argv[1])).get("operations", [])))' "$tmp/merged.json")

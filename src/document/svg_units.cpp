@@ -13,11 +13,9 @@
 namespace orchid {
 namespace {
 
-constexpr double kMmPerPx = 25.4 / 96;
-
-// The root's width or height in millimetres, when it has one with a size.
-std::optional<double> read_size(const SvgElement& root, const char* name, const SvgReport& report, bool& ok,
-                                std::optional<SvgUnit>& unit) {
+// The root's width or height, when it has one with a size.
+std::optional<SvgLength> read_size(const SvgElement& root, const char* name, const SvgReport& report, bool& ok,
+                                   std::optional<SvgUnit>& unit) {
   const XmlAttribute* a = root.attribute(name);
   if (!a) return std::nullopt;
   SvgSyntaxError e;
@@ -39,7 +37,7 @@ std::optional<double> read_size(const SvgElement& root, const char* name, const 
     return std::nullopt;
   }
   if (!unit) unit = length->unit;
-  return length->value * *mm;
+  return length;
 }
 
 Units units_of(std::optional<SvgUnit> unit) {
@@ -49,6 +47,24 @@ Units units_of(std::optional<SvgUnit> unit) {
     case SvgUnit::Cm: return Units::Centimetres;
     default: return Units::Pixels;
   }
+}
+
+// The document units a length unit is, if any.
+std::optional<Units> own_units(SvgUnit unit) {
+  switch (unit) {
+    case SvgUnit::None: case SvgUnit::Px: return Units::Pixels;
+    case SvgUnit::Mm: return Units::Millimetres;
+    case SvgUnit::Cm: return Units::Centimetres;
+    default: return std::nullopt;
+  }
+}
+
+// A length (of a unit with a size) in document units: exact when its unit is theirs (a
+// px page in a px document is its number, not that number in mm and back), through
+// millimetres otherwise.
+double in_units(SvgUnit unit, double value, Units units) {
+  if (own_units(unit) == units) return value;
+  return value * *svg_unit_mm(unit) * units_per_mm(units);
 }
 
 Units read_units(const SvgElement& root, std::optional<SvgUnit> unit, const SvgReport& report, bool& ok) {
@@ -142,13 +158,17 @@ double units_per_mm(Units units) { return 0.001 / metres_per_unit(units); }
 std::optional<SvgCanvas> read_svg_canvas(const SvgElement& root, const SvgReport& report) {
   bool ok = true;
   std::optional<SvgUnit> unit;  // of the first of width and height with a size
-  auto width_mm = read_size(root, "width", report, ok, unit);
-  auto height_mm = read_size(root, "height", report, ok, unit);
+  const auto width_length = read_size(root, "width", report, ok, unit);
+  const auto height_length = read_size(root, "height", report, ok, unit);
   SvgCanvas canvas;
   canvas.units = read_units(root, unit, report, ok);
   const double per_mm = units_per_mm(canvas.units);
   canvas.tolerance = kSvgFlatteningMm * per_mm;
-  const double px = kMmPerPx * per_mm;  // document units per px
+  const double px = in_units(SvgUnit::Px, 1, canvas.units);  // document units per px
+  // The page's width and height in document units.
+  std::optional<double> width, height;
+  if (width_length) width = in_units(width_length->unit, width_length->value, canvas.units);
+  if (height_length) height = in_units(height_length->unit, height_length->value, canvas.units);
   auto view_box = read_view_box(root, report, ok);
   bool uniform = true, slice = false;
   ok = read_aspect(root, report, uniform, slice) && ok;
@@ -156,10 +176,10 @@ std::optional<SvgCanvas> read_svg_canvas(const SvgElement& root, const SvgReport
   double sx = px, sy = px;
   if (view_box) {
     const double vw = (*view_box)[2], vh = (*view_box)[3];
-    if (width_mm) sx = *width_mm * per_mm / vw;
-    if (height_mm) sy = *height_mm * per_mm / vh;
-    if (width_mm && !height_mm) sy = sx;  // the height follows the viewBox's aspect
-    if (height_mm && !width_mm) sx = sy;
+    if (width) sx = *width / vw;
+    if (height) sy = *height / vh;
+    if (width && !height) sy = sx;  // the height follows the viewBox's aspect
+    if (height && !width) sx = sy;
     if (uniform) sx = sy = slice ? std::max(sx, sy) : std::min(sx, sy);
   }
   if (!(std::isfinite(sx) && std::isfinite(sy) && sx > 0 && sy > 0)) {
@@ -170,8 +190,8 @@ std::optional<SvgCanvas> read_svg_canvas(const SvgElement& root, const SvgReport
   canvas.to_canvas = Affine{sx, 0, 0, -sy, 0, 0};
   if (view_box)
     canvas.head = canvas.to_canvas.apply({(*view_box)[0] + (*view_box)[2] / 2, (*view_box)[1] + (*view_box)[3] / 2});
-  else if (width_mm && height_mm)
-    canvas.head = {*width_mm * per_mm / 2, -*height_mm * per_mm / 2};
+  else if (width && height)
+    canvas.head = {*width / 2, -*height / 2};
   const std::size_t before = report.problems.size();
   if (auto head = read_head(root, canvas, report)) canvas.head = *head;
   if (report.problems.size() != before) return std::nullopt;

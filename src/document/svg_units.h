@@ -5,6 +5,8 @@
 //
 // Document units: data-orchid-units ("mm", "cm", "m", "px") if given, else the unit of
 // the root's width (or height): mm, cm and px (or none) as they are, in, pt and pc as mm.
+// A width in the document's own unit is its number (exact: a px page is not turned into
+// mm and back).
 // The canvas point of a user-space point (x, y) is (sx x, -sy y): y turned to point up,
 // the user-space origin kept as the canvas origin (what `orchidc convert` writes back),
 // sx and sy the document units per user unit. With a viewBox they are the viewport's

@@ -156,12 +156,12 @@ TEST(WriteDocumentSvg, EverySampleReadsBackAsTheSameDocument) {
       {"id": "c", "kind": "cutout", "outline": [[0.1, 0.2], [1.7, 0.3], [0.4, 2.9]]}]})",
                           problems);
     ASSERT_TRUE(doc);
-    if (std::string(units) == "cm") {
+    if (std::string(units) != "m") {  // a page in the document's own unit is its number
       expect_reads_back(*doc);
       continue;
     }
-    // A metre page is in cm and a px page in px, which the reader turns into document
-    // units through millimetres: its scale is 1 within a rounding, not exactly.
+    // A metre page is in cm, which the reader turns into metres through millimetres: its
+    // scale is 1 within a rounding, not exactly.
     auto again = read_document(SourceFile("f.svg", write_document_svg(*doc)), problems);
     ASSERT_TRUE(again) << units;
     const auto& a = doc->components[0].outline.points;
