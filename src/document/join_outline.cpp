@@ -101,8 +101,9 @@ bool pair_ends(const std::vector<Stroke>& pieces, double tolerance, std::vector<
   return true;
 }
 
-// A copy of a stroke, backward or as drawn.
-Stroke oriented(const Stroke& s, bool backward) {
+// A copy of stroke `index`, backward or as drawn, each point with its number in it.
+Stroke oriented(const std::vector<Stroke>& pieces, std::size_t index, bool backward) {
+  const Stroke& s = pieces[index];
   Stroke out;
   out.offset = s.offset;
   const std::size_t n = s.points.size();
@@ -110,6 +111,8 @@ Stroke oriented(const Stroke& s, bool backward) {
     const std::size_t i = backward ? n - 1 - k : k;
     out.points.push_back(s.points[i]);
     out.point_offsets.push_back(point_offset(s, i));
+    out.joined_stroke.push_back(index);
+    out.joined_point.push_back(i);
   }
   return out;
 }
@@ -162,25 +165,28 @@ std::optional<Overshoot> find_overshoot(const Stroke& a, const Stroke& b, bool o
   return std::nullopt;
 }
 
-// Cuts a's overshoot: it ends at the crossing (with its segment's first point's offset).
+// A point's sources (offset, stroke, number), each kept beside its point.
+std::vector<std::vector<std::size_t>*> sources(Stroke& s) {
+  return {&s.point_offsets, &s.joined_stroke, &s.joined_point};
+}
+
+// Cuts a's overshoot: it ends at the crossing (with its segment's first point's sources).
 void cut_end(Stroke& a, const Overshoot& o, double same) {
   const std::size_t keep = a.points.size() - 1 - o.from_end;
   a.points.resize(keep);
-  a.point_offsets.resize(keep);
+  for (auto* v : sources(a)) v->resize(keep);
   if (distance(a.points.back(), o.at) <= same) return;  // crossed at a drawn point
   a.points.push_back(o.at);
-  a.point_offsets.push_back(a.point_offsets.back());
+  for (auto* v : sources(a)) v->push_back(v->back());
 }
 
-// Cuts b's overshoot: it starts at the crossing (with its segment's first point's offset).
+// Cuts b's overshoot: it starts at the crossing (with its segment's first point's sources).
 void cut_start(Stroke& b, const Overshoot& o, double same) {
   b.points.erase(b.points.begin(), b.points.begin() + static_cast<std::ptrdiff_t>(o.from_start + 1));
-  b.point_offsets.erase(b.point_offsets.begin(), b.point_offsets.begin() + static_cast<std::ptrdiff_t>(o.from_start));
-  if (distance(b.points.front(), o.at) <= same) {  // crossed at a drawn point
-    b.point_offsets.erase(b.point_offsets.begin());
-    return;
-  }
-  b.points.insert(b.points.begin(), o.at);
+  const bool on_drawn_point = distance(b.points.front(), o.at) <= same;
+  for (auto* v : sources(b))
+    v->erase(v->begin(), v->begin() + static_cast<std::ptrdiff_t>(o.from_start + (on_drawn_point ? 1 : 0)));
+  if (!on_drawn_point) b.points.insert(b.points.begin(), o.at);
 }
 
 // The joints' overshoots cut, joint k being loop[k]'s end and loop[k+1]'s start. Each
@@ -211,6 +217,8 @@ void append_stroke(const Stroke& s, double same, Stroke& out) {
     if (i == 0 && !out.points.empty() && distance(out.points.back(), s.points[i]) <= same) continue;
     out.points.push_back(s.points[i]);
     out.point_offsets.push_back(s.point_offsets[i]);
+    out.joined_stroke.push_back(s.joined_stroke[i]);
+    out.joined_point.push_back(s.joined_point[i]);
   }
 }
 
@@ -238,7 +246,7 @@ bool join_outline(const std::vector<Stroke>& pieces, Stroke& out, JoinProblem& p
   std::size_t entry = 0;
   while (!visited[entry / 2]) {
     visited[entry / 2] = true;
-    loop.push_back(oriented(pieces[entry / 2], entry % 2 == 1));
+    loop.push_back(oriented(pieces, entry / 2, entry % 2 == 1));
     entry = partner[entry ^ 1];
   }
   for (std::size_t i = 0; i < pieces.size(); ++i)
@@ -251,7 +259,10 @@ bool join_outline(const std::vector<Stroke>& pieces, Stroke& out, JoinProblem& p
   if (out.points.size() > 1 && distance(out.points.back(), out.points.front()) <= same) {
     out.points.pop_back();
     out.point_offsets.pop_back();
+    out.joined_stroke.pop_back();
+    out.joined_point.pop_back();
   }
+  if (pieces.size() == 1) out.joined_stroke.clear(), out.joined_point.clear();  // drawn as one
   return true;
 }
 

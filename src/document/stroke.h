@@ -13,6 +13,10 @@ struct Stroke {
   std::vector<Vec2> points;
   std::vector<std::size_t> point_offsets;
   std::size_t offset = 0;  // of the stroke's array
+  // An outline joined from several strokes (document/join_outline.h): each point's
+  // stroke and its number in that stroke as drawn, both from 0, so that a message can
+  // name the point the user drew; empty for a stroke drawn as one.
+  std::vector<std::size_t> joined_stroke, joined_point;
 };
 
 }  // namespace orchid

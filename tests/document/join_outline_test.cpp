@@ -79,6 +79,9 @@ TEST(JoinOutline, CutsEndsThatOvershootEachOtherAtTheirCrossing) {
   }
   // Each kept point keeps its source; a crossing takes its segment's first point's.
   EXPECT_EQ(out.point_offsets, (std::vector<std::size_t>{100, 101, 101, 201}));
+  // And its stroke and number there, for messages in the user's strokes.
+  EXPECT_EQ(out.joined_stroke, (std::vector<std::size_t>{0, 0, 0, 1}));
+  EXPECT_EQ(out.joined_point, (std::vector<std::size_t>{0, 1, 1, 1}));
 }
 
 TEST(JoinOutline, CutsASingleStrokeWhoseEndsOvershoot) {
@@ -92,6 +95,7 @@ TEST(JoinOutline, CutsASingleStrokeWhoseEndsOvershoot) {
   EXPECT_NEAR(out.points[0].y, 0.0, 1e-12);
   EXPECT_EQ(out.points[1], (Vec2{10, 0}));
   EXPECT_EQ(out.point_offsets, (std::vector<std::size_t>{10, 11, 12, 13}));
+  EXPECT_TRUE(out.joined_stroke.empty());  // drawn as one: its numbers are its own
 }
 
 TEST(JoinOutline, LeavesStrokesThatDoNotCrossAsTheyAre) {

@@ -25,6 +25,21 @@ TEST(PartOutline, PlacesASelfCrossingOutlineAtTheOffendingPoint) {
   EXPECT_NE(p.message.find("crosses itself at (2, 2)"), std::string::npos) << p.message;
 }
 
+TEST(PartOutline, NamesACrossingOfAJoinedOutlineInTheStrokesAsDrawn) {
+  // Stroke 2 (drawn from (10, 10)) dips below stroke 1: its edge from its point 1 crosses
+  // stroke 1's first edge. The joined outline's own numbers (0 and 3) are of a polygon the
+  // user never drew.
+  const Problem p = only(R"({"format": "orchid/1", "components": [
+    {"id": "c", "kind": "cutout", "outline": [[[0, 0], [10, 0], [10, 10]],
+                                              [[10, 10], [0, 10], [5, -5], [0, 0]]]}]})");
+  EXPECT_EQ(p.line, 2u);
+  EXPECT_EQ(p.column, 48u);  // stroke 1's point 0
+  EXPECT_NE(p.message.find("crosses itself at (3.33333, 0): the edge from point 0 of stroke 1 meets the edge from "
+                           "point 1 of stroke 2 (strokes count from 1, their points from 0)"),
+            std::string::npos)
+      << p.message;
+}
+
 TEST(PartOutline, RefusesAZeroAreaOutline) {
   EXPECT_NE(only(R"({"format": "orchid/1", "components": [
     {"id": "flat", "kind": "cutout", "outline": [[0, 0], [1, 1], [2, 2]]}]})")
