@@ -152,6 +152,9 @@ struct Overshoot {
 // `b` are one stroke closing by itself, its segments must be apart.
 std::optional<Overshoot> find_overshoot(const Stroke& a, const Stroke& b, bool one_stroke, double tolerance,
                                         double same) {
+  // A stroke cut to one point at its other end (a crossing on its drawn point) has no
+  // segment left to cross.
+  if (a.points.size() < 2 || b.points.size() < 2) return std::nullopt;
   if (distance(a.points.back(), b.points.front()) <= same) return std::nullopt;
   const std::size_t na = a.points.size(), ka = joint_segments(a.points, true, tolerance);
   const std::size_t kb = joint_segments(b.points, false, tolerance);

@@ -98,6 +98,17 @@ TEST(JoinOutline, CutsASingleStrokeWhoseEndsOvershoot) {
   EXPECT_TRUE(out.joined_stroke.empty());  // drawn as one: its numbers are its own
 }
 
+TEST(JoinOutline, AStrokeCutToOnePointIsNotCutAgain) {
+  // Stroke 2's first segment runs through stroke 1's first point, so the joint at (10, 0)
+  // cuts stroke 1 down to that point; its other joint then has no segment to search.
+  std::vector<Stroke> pieces = {stroke({{0, 0}, {10, 0}}, 100), stroke({{10, 0.1}, {-10, -0.1}, {0, 0.05}}, 200)};
+  Stroke out;
+  JoinProblem problem;
+  join_outline(pieces, out, problem);  // joined or refused, but within its strokes
+  EXPECT_EQ(out.points.size(), out.point_offsets.size());
+  EXPECT_EQ(out.points.size(), out.joined_point.size());
+}
+
 TEST(JoinOutline, LeavesStrokesThatDoNotCrossAsTheyAre) {
   // Gaps and exact joints: nothing is cut.
   Stroke out;
