@@ -132,14 +132,10 @@ bool flatten(std::string_view d, const XmlAttribute* placed, const ShapeReader& 
       r.report.at(r.e.offset, r.component, err.message);
     return false;
   }
-  for (SvgSubpath& s : subpaths) {
+  for (SvgSubpath& s : subpaths) {  // offsets in the attribute become offsets in the file
     budget.remaining -= std::min(budget.remaining, s.points.size());
-    const std::size_t at = placed ? placed->value_offset : r.e.offset;
-    SvgStroke stroke;
-    stroke.closed = s.closed;
-    stroke.points = std::move(s.points);
-    for (std::size_t o : s.offsets) stroke.offsets.push_back(placed ? placed->file_offset(o) : at);
-    out.push_back(std::move(stroke));
+    for (std::size_t& o : s.offsets) o = placed ? placed->file_offset(o) : r.e.offset;
+    out.push_back(std::move(s));
   }
   return true;
 }

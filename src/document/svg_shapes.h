@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "document/affine.h"
+#include "document/svg_path.h"
 #include "document/svg_report.h"
 #include "document/svg_tree.h"
 #include "document/units.h"
@@ -16,14 +17,10 @@
 
 namespace orchid {
 
-// One stroke as drawn: canvas points, each with the file offset of what made it, and
-// whether it was closed (by Z, by a shape that is closed, or by ending where it began:
-// the closing point is then not repeated).
-struct SvgStroke {
-  std::vector<Vec2> points;
-  std::vector<std::size_t> offsets;
-  bool closed = false;
-};
+// One stroke as drawn: a flattened subpath (svg_path.h) whose offsets are in the file
+// (of what made each point) rather than in its attribute, and which is closed by Z, by a
+// shape that is closed, or by ending where it began (the closing point not repeated).
+using SvgStroke = SvgSubpath;
 
 // What flattening may spend: the points of one stroke (ReadLimits::max_stroke_points),
 // and what is left of the drawing's (ReadLimits::max_drawing_points), which each shape
